@@ -1,0 +1,12 @@
+# libdem: the DEM engine. C++17 + Eigen; never includes OpenFOAM.
+add_library(dem
+  Error.C
+  Particles.C
+  ContactLaw.C
+  NeighbourList.C
+  Simulation.C
+)
+target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(dem PUBLIC Eigen3::Eigen)
+target_compile_options(dem PRIVATE ${ENTRAIN_CXX_WARNINGS})
+set_target_properties(dem PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,99 @@
+// Linear spring–dashpot contact with a tangential spring and Coulomb limit (paper eq. 9–10,
+// Cundall & Strack 1979). The parameters are a plain struct; the arithmetic is a set of small
+// pure functions so that it reads like the physics and can be tested on numbers alone.
+//
+// Usage (constant/demProperties, sub-dictionary "contact"):
+//   property               meaning                                   unit   default (Table 1)
+//   normalStiffness        kn                                        N/m    2e6
+//   tangentialStiffness    ks                                        N/m    2e6
+//   normalDampingRatio     βn, fraction of critical damping          -      0.2
+//   tangentialDampingRatio βs, fraction of critical damping          -      0.2
+//   friction               μ, Coulomb coefficient (grains and walls) -      0.3
+#pragma once
+
+#include <cmath>
+#include <string>
+
+namespace dem
+{
+
+struct ContactParameters
+{
+    double normalStiffness = 2e6;       // [N/m] kn, Table 1 of the paper
+    double tangentialStiffness = 2e6;   // [N/m] ks, Table 1
+    double normalDampingRatio = 0.2;    // [-] βn, Table 1
+    double tangentialDampingRatio = 0.2; // [-] βs, Table 1
+    double friction = 0.3;              // [-] μ, Table 1
+
+    // Throws InputError naming the offending key (prefix + "/normalStiffness", ...).
+    void validate(const std::string& prefix = "contact") const;
+};
+
+namespace contact
+{
+
+// Dashpot coefficient [N s/m] giving the damping ratio of a two-body oscillator.
+inline double dampingCoefficient(double dampingRatio, double stiffness, double effectiveMass)
+{
+    return 2.0 * dampingRatio * std::sqrt(stiffness * effectiveMass);
+}
+
+inline double effectiveMass(double m1, double m2) { return m1 * m2 / (m1 + m2); }
+
+// Magnitude of the normal force [N], positive when repulsive. approachSpeed > 0 while closing.
+// The force is not clipped at zero: clipping would change the restitution away from
+// restitutionCoefficient() below, which is what the damping ratio is meant to set.
+inline double normalForce(double stiffness, double damping, double overlap, double approachSpeed)
+{
+    return stiffness * overlap + damping * approachSpeed;
+}
+
+// Coefficient of normal restitution of the linear spring–dashpot for a damping ratio β < 1.
+inline double restitutionCoefficient(double dampingRatio)
+{
+    return std::exp(-M_PI * dampingRatio / std::sqrt(1.0 - dampingRatio * dampingRatio));
+}
+
+// Duration [s] of a normal contact: half a period of the damped oscillator.
+inline double contactDuration(double stiffness, double effectiveMass, double dampingRatio)
+{
+    const double omega0 = std::sqrt(stiffness / effectiveMass);
+    return M_PI / (omega0 * std::sqrt(1.0 - dampingRatio * dampingRatio));
+}
+
+// Tangential force from the spring history, updated in place.
+//   shear            accumulated tangential displacement [m] (the contact's history)
+//   normal           unit contact normal
+//   slipVelocity     tangential relative velocity of the contact points [m/s]
+//   coulombLimit     μ·max(Fn, 0) [N]
+// The history is first turned into the current tangent plane (keeping its length), then
+// incremented; when the trial force exceeds the Coulomb limit the force is capped and the
+// spring is reset to the length that the capped force implies (sliding).
+template <class VecT>
+inline VecT tangentialForce(VecT& shear, const VecT& normal, const VecT& slipVelocity, double dt,
+                            double stiffness, double damping, double coulombLimit)
+{
+    const double length2 = shear.squaredNorm();
+    if (length2 > 0.0)
+    {
+        shear -= normal * normal.dot(shear);
+        const double projected2 = shear.squaredNorm();
+        if (projected2 > 0.0)
+        {
+            shear *= std::sqrt(length2 / projected2);
+        }
+    }
+    shear += slipVelocity * dt;
+    VecT force = -stiffness * shear - damping * slipVelocity;
+    const double force2 = force.squaredNorm();
+    if (force2 > coulombLimit * coulombLimit)
+    {
+        force *= coulombLimit / std::sqrt(force2);
+        shear = stiffness > 0.0 ? VecT(-(force + damping * slipVelocity) / stiffness)
+                                : VecT(VecT::Zero());
+    }
+    return force;
+}
+
+} // namespace contact
+} // namespace dem

@@ -1,0 +1,58 @@
+// Verlet neighbour list built from a cell list: a half list (each pair once) of grains closer than
+// r_i + r_j + skin, stored in compressed rows, with the periodic image of each partner and the
+// contact history (tangential spring) of each pair. The history survives rebuilds: a pair that is
+// in both the old and the new list keeps its spring.
+#pragma once
+
+#include "Box.H"
+#include "Particles.H"
+
+#include <cstdint>
+#include <vector>
+
+namespace dem
+{
+
+template <int D> class NeighbourList
+{
+public:
+    using VecD = Vec<D>;
+
+    // Rows: pairs of grain i are entries offset[i] .. offset[i+1]-1.
+    std::vector<int> offset;
+    std::vector<int> partner;
+    // The pair vector is x_i - (x_partner + shift[image]).
+    std::vector<std::uint8_t> image;
+    std::vector<VecD> shear; // [m] tangential spring of the pair, zero when not touching
+
+    // Periodic shifts by image code: sx+1 in 2D, (sx+1) + 3 (sz+1) in 3D, with sx, sz in {-1, 0, 1}.
+    std::array<VecD, D == 2 ? 3 : 9> shift;
+
+    // Builds the list for grains at the given positions (already wrapped into the box) and
+    // carries the history over from the previous list. Throws InputError if the box is too
+    // small along a periodic axis for the cutoff (fewer than three cells).
+    void build(const Particles<D>& p, const Box<D>& box, double skin);
+
+    std::size_t pairs() const { return partner.size(); }
+    std::size_t builds() const { return builds_; }
+    double cellSize(int axis) const { return cellSize_[axis]; }
+
+    // Reorders the rows after the grains were reordered: new index k is old index order[k].
+    void permute(const std::vector<std::size_t>& order);
+
+private:
+    std::array<int, D> cells_{};
+    std::array<double, D> cellSize_{};
+    std::vector<int> cellStart_;
+    std::vector<int> cellGrains_;
+    std::vector<int> grainCell_;
+    // The previous list, kept to transfer the history.
+    std::vector<int> oldOffset_, oldPartner_;
+    std::vector<VecD> oldShear_;
+    std::size_t builds_ = 0;
+
+    void binGrains(const Particles<D>& p, const Box<D>& box, double cutoff);
+    const VecD* oldHistory(int i, int j, bool& flipped) const;
+};
+
+} // namespace dem

@@ -1,0 +1,430 @@
+// Time stepping, contact forces and diagnostics of the DEM engine.
+#include "Simulation.H"
+
+#include "Error.H"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace dem
+{
+
+template <int D>
+Simulation<D>::Simulation(const Box<D>& box, const ContactParameters& contact,
+                          const EngineSettings<D>& settings)
+    : box_(box), contact_(contact), settings_(settings)
+{
+    contact_.validate();
+    requirePositive("numerics/stiffnessScale", settings_.stiffnessScale);
+    for (int a = 0; a < D; ++a)
+    {
+        requirePositive("domain/length", box_.length[a]);
+    }
+    kn_ = contact_.normalStiffness * settings_.stiffnessScale;
+    ks_ = contact_.tangentialStiffness * settings_.stiffnessScale;
+}
+
+template <int D>
+std::size_t Simulation<D>::addGrain(const VecD& x, double radius, double density, Group group)
+{
+    requirePositive("particles/diameter", radius);
+    requirePositive("particles/density", density);
+    const auto id = static_cast<std::int64_t>(particles_.size() == 0
+                                                  ? 0
+                                                  : particles_.id.back() + 1);
+    const std::size_t i = particles_.add(x, radius, density, group, id);
+    wallShear_[0].push_back(VecD::Zero());
+    wallShear_[1].push_back(VecD::Zero());
+    forcesValid_ = false;
+    timeStepChecked_ = false;
+    return i;
+}
+
+template <int D> void Simulation<D>::removeGrains(const std::vector<bool>& remove)
+{
+    std::vector<std::size_t> keep;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+    {
+        if (!remove[i])
+        {
+            keep.push_back(i);
+        }
+    }
+    list_.permute(keep);
+    for (auto& w : wallShear_)
+    {
+        std::vector<VecD> kept;
+        for (std::size_t i : keep)
+        {
+            kept.push_back(w[i]);
+        }
+        w.swap(kept);
+    }
+    particles_.removeIf(remove);
+    forcesValid_ = false;
+    timeStepChecked_ = false;
+}
+
+template <int D> double Simulation<D>::criticalTimeStep() const
+{
+    // The two stiffest modes of a pair of the lightest grains: normal (effective mass m/2) and
+    // tangential, where rotation adds compliance (1/m + r^2/I per grain = 7/(2m) for spheres).
+    // For a damped oscillator, velocity Verlet is stable for dt < 2/omega (sqrt(1+b^2) - b).
+    double lightest = std::numeric_limits<double>::infinity();
+    for (double m : particles_.mass)
+    {
+        lightest = std::min(lightest, m);
+    }
+    if (!std::isfinite(lightest))
+    {
+        return std::numeric_limits<double>::infinity();
+    }
+    auto limit = [](double omega2, double beta) {
+        return omega2 > 0.0 ? 2.0 / std::sqrt(omega2) * (std::sqrt(1.0 + beta * beta) - beta)
+                            : std::numeric_limits<double>::infinity();
+    };
+    const double normal = limit(2.0 * kn_ / lightest, contact_.normalDampingRatio);
+    const double tangential = limit(7.0 * ks_ / lightest, contact_.tangentialDampingRatio);
+    return std::min(normal, tangential);
+}
+
+template <int D> void Simulation<D>::setTimeStep(double dt)
+{
+    requirePositive("deltaT", dt);
+    dt_ = dt;
+    timeStepChecked_ = false;
+    checkTimeStep();
+    timeStepChecked_ = true;
+}
+
+template <int D> void Simulation<D>::checkTimeStep() const
+{
+    if (!(dt_ > 0.0))
+    {
+        throw InputError("deltaT", "no time step set");
+    }
+    const double limit = criticalTimeStep();
+    if (dt_ > limit)
+    {
+        std::ostringstream msg;
+        msg << "time step " << dt_ << " s is above the stable limit " << limit
+            << " s of these contacts (kn = " << kn_ << " N/m, ks = " << ks_
+            << " N/m on the lightest grain); use deltaT <= " << limit
+            << " s or a smaller timeStepFactor";
+        throw InputError("deltaT", msg.str());
+    }
+}
+
+template <int D> void Simulation<D>::rebuild()
+{
+    checkFinite();
+    auto& p = particles_;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.position[i] = box_.wrap(p.position[i]);
+    }
+    if (skin_ <= 0.0)
+    {
+        skin_ = settings_.skin;
+        if (skin_ <= 0.0)
+        {
+            double smallest = std::numeric_limits<double>::infinity();
+            for (double r : p.radius)
+            {
+                smallest = std::min(smallest, r);
+            }
+            skin_ = 0.1 * 2.0 * smallest;
+        }
+    }
+    list_.build(p, box_, skin_);
+    positionAtBuild_ = p.position;
+    maxDisplacement2_ = 0.0;
+}
+
+template <int D> void Simulation<D>::checkFinite() const
+{
+    const auto& p = particles_;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (!p.position[i].allFinite() || !p.velocity[i].allFinite())
+        {
+            std::ostringstream msg;
+            msg << "grain " << p.id[i] << " has a non-finite position or velocity at t = "
+                << time_ << " s (step " << steps_ << "); the time step is probably too large "
+                << "for the contact stiffness";
+            throw NumericalError(msg.str());
+        }
+    }
+}
+
+template <int D> void Simulation<D>::halfKickAndDrift()
+{
+    auto& p = particles_;
+    const double h = 0.5 * dt_;
+    double maxMove2 = maxDisplacement2_;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.velocity[i] += h * p.inverseMass[i] * p.force[i];
+        p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
+        p.position[i] += dt_ * p.velocity[i];
+        maxMove2 = std::max(maxMove2, (p.position[i] - positionAtBuild_[i]).squaredNorm());
+    }
+    maxDisplacement2_ = maxMove2;
+}
+
+template <int D> void Simulation<D>::halfKick()
+{
+    auto& p = particles_;
+    const double h = 0.5 * dt_;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.velocity[i] += h * p.inverseMass[i] * p.force[i];
+        p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
+    }
+}
+
+template <int D> void Simulation<D>::computeForces()
+{
+    auto& p = particles_;
+    const VecD g = settings_.gravity;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.force[i] = p.mass[i] * g;
+        p.torque[i] = Space<D>::zeroSpin();
+    }
+    pairForces();
+    wallForces();
+    for (auto& hook : hooks_)
+    {
+        hook(*this);
+    }
+    forcesValid_ = true;
+}
+
+template <int D> void Simulation<D>::pairForces()
+{
+    auto& p = particles_;
+    auto& list = list_;
+    const int n = static_cast<int>(p.size());
+    const double twoBetaN = 2.0 * contact_.normalDampingRatio;
+    const double twoBetaS = 2.0 * contact_.tangentialDampingRatio;
+    const double mu = contact_.friction;
+    const double kn = kn_, ks = ks_, dt = dt_;
+
+    const VecD* x = p.position.data();
+    const VecD* v = p.velocity.data();
+    const SpinD* w = p.angularVelocity.data();
+    const double* r = p.radius.data();
+    const double* m = p.mass.data();
+    VecD* f = p.force.data();
+    SpinD* t = p.torque.data();
+
+    for (int i = 0; i < n; ++i)
+    {
+        const int begin = list.offset[i], end = list.offset[i + 1];
+        if (begin == end)
+        {
+            continue;
+        }
+        const VecD xi = x[i];
+        const VecD vi = v[i];
+        const SpinD wi = w[i];
+        const double ri = r[i], mi = m[i];
+        VecD fi = VecD::Zero();
+        SpinD ti = Space<D>::zeroSpin();
+        for (int k = begin; k < end; ++k)
+        {
+            const int j = list.partner[k];
+            const VecD d = xi - x[j] - list.shift[list.image[k]];
+            const double reach = ri + r[j];
+            const double d2 = d.squaredNorm();
+            if (d2 >= reach * reach)
+            {
+                list.shear[k].setZero();
+                continue;
+            }
+            const double dist = std::sqrt(d2);
+            const VecD nrm = d / dist; // from j to i
+            const double overlap = reach - dist;
+            const double mEff = mi * m[j] / (mi + m[j]);
+            const double sqrtMass = std::sqrt(mEff);
+
+            const SpinD armSpin = ri * wi + r[j] * w[j];
+            const VecD vRel = vi - v[j] - Space<D>::spinCross(armSpin, nrm);
+            const double vn = vRel.dot(nrm);
+            const VecD vt = vRel - vn * nrm;
+
+            const double fn = contact::normalForce(kn, twoBetaN * std::sqrt(kn) * sqrtMass,
+                                                   overlap, -vn);
+            const VecD ft = contact::tangentialForce(list.shear[k], nrm, vt, dt, ks,
+                                                     twoBetaS * std::sqrt(ks) * sqrtMass,
+                                                     mu * std::max(fn, 0.0));
+            const VecD fc = fn * nrm + ft;
+            fi += fc;
+            f[j] -= fc;
+            const SpinD nxf = Space<D>::cross(nrm, ft);
+            ti -= ri * nxf;
+            t[j] -= r[j] * nxf;
+        }
+        f[i] += fi;
+        t[i] += ti;
+    }
+}
+
+template <int D> void Simulation<D>::wallForces()
+{
+    auto& p = particles_;
+    const double twoBetaN = 2.0 * contact_.normalDampingRatio;
+    const double twoBetaS = 2.0 * contact_.tangentialDampingRatio;
+    const double mu = contact_.friction;
+    const double sqrtKn = std::sqrt(kn_), sqrtKs = std::sqrt(ks_);
+    const double height = box_.length[verticalAxis];
+    const int walls = box_.topWall ? 2 : 1;
+
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const double y = p.position[i][verticalAxis];
+        const double ri = p.radius[i];
+        for (int wall = 0; wall < walls; ++wall)
+        {
+            const double overlap = wall == 0 ? ri - y : ri - (height - y);
+            VecD& shear = wallShear_[wall][i];
+            if (overlap <= 0.0)
+            {
+                shear.setZero();
+                continue;
+            }
+            VecD nrm = VecD::Zero(); // from the wall into the box
+            nrm[verticalAxis] = wall == 0 ? 1.0 : -1.0;
+            const double sqrtMass = std::sqrt(p.mass[i]); // the wall does not move
+            const VecD vRel =
+                p.velocity[i] - Space<D>::spinCross(ri * p.angularVelocity[i], nrm);
+            const double vn = vRel.dot(nrm);
+            const VecD vt = vRel - vn * nrm;
+            const double fn =
+                contact::normalForce(kn_, twoBetaN * sqrtKn * sqrtMass, overlap, -vn);
+            const VecD ft = contact::tangentialForce(shear, nrm, vt, dt_, ks_,
+                                                     twoBetaS * sqrtKs * sqrtMass,
+                                                     mu * std::max(fn, 0.0));
+            p.force[i] += fn * nrm + ft;
+            p.torque[i] -= ri * Space<D>::cross(nrm, ft);
+        }
+    }
+}
+
+template <int D> void Simulation<D>::step()
+{
+    if (!timeStepChecked_)
+    {
+        checkTimeStep();
+        timeStepChecked_ = true;
+    }
+    if (!forcesValid_)
+    {
+        rebuild();
+        computeForces();
+    }
+    halfKickAndDrift();
+    if (4.0 * maxDisplacement2_ > skin_ * skin_) // a grain moved more than half the skin
+    {
+        rebuild();
+    }
+    computeForces();
+    halfKick();
+    time_ += dt_;
+    ++steps_;
+}
+
+template <int D> void Simulation<D>::run(long steps)
+{
+    for (long s = 0; s < steps; ++s)
+    {
+        step();
+    }
+}
+
+template <int D> Energy Simulation<D>::energy() const
+{
+    const auto& p = particles_;
+    Energy e;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        e.translational += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
+        e.rotational += 0.5 / p.inverseInertia[i] * Space<D>::squaredNorm(p.angularVelocity[i]);
+        e.gravitational -= p.mass[i] * settings_.gravity.dot(p.position[i]);
+        const double y = p.position[i][verticalAxis];
+        const double overlaps[2] = {p.radius[i] - y,
+                                    p.radius[i] - (box_.length[verticalAxis] - y)};
+        for (int wall = 0; wall < (box_.topWall ? 2 : 1); ++wall)
+        {
+            if (overlaps[wall] > 0.0)
+            {
+                e.elastic += 0.5 * kn_ * overlaps[wall] * overlaps[wall] +
+                             0.5 * ks_ * wallShear_[wall][i].squaredNorm();
+            }
+        }
+    }
+    const auto& list = list_;
+    for (std::size_t i = 0; i + 1 < list.offset.size(); ++i)
+    {
+        for (int k = list.offset[i]; k < list.offset[i + 1]; ++k)
+        {
+            const int j = list.partner[k];
+            const VecD d = p.position[i] - p.position[j] - list.shift[list.image[k]];
+            const double overlap = p.radius[i] + p.radius[j] - d.norm();
+            if (overlap > 0.0)
+            {
+                e.elastic += 0.5 * kn_ * overlap * overlap + 0.5 * ks_ * list.shear[k].squaredNorm();
+            }
+        }
+    }
+    return e;
+}
+
+template <int D> double Simulation<D>::maxSpeed() const
+{
+    double v2 = 0.0;
+    for (const auto& v : particles_.velocity)
+    {
+        v2 = std::max(v2, v.squaredNorm());
+    }
+    return std::sqrt(v2);
+}
+
+template <int D> std::vector<int> Simulation<D>::contactsPerGrain() const
+{
+    const auto& p = particles_;
+    std::vector<int> count(p.size(), 0);
+    const auto& list = list_;
+    for (std::size_t i = 0; i + 1 < list.offset.size(); ++i)
+    {
+        for (int k = list.offset[i]; k < list.offset[i + 1]; ++k)
+        {
+            const int j = list.partner[k];
+            const VecD d = p.position[i] - p.position[j] - list.shift[list.image[k]];
+            if (d.norm() < p.radius[i] + p.radius[j])
+            {
+                ++count[i];
+                ++count[j];
+            }
+        }
+    }
+    return count;
+}
+
+template <int D> std::size_t Simulation<D>::contacts() const
+{
+    std::size_t sum = 0;
+    for (int c : contactsPerGrain())
+    {
+        sum += c;
+    }
+    return sum / 2;
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+} // namespace dem

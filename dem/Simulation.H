@@ -1,0 +1,124 @@
+// The DEM engine: grains in a box with periodic x (and z), walls at the bottom and top, gravity,
+// spring–dashpot contacts with tangential history, and external forces (wind drag) added through
+// hooks. Time integration is velocity Verlet for translation and rotation.
+//
+// Usage (constant/demProperties, sub-dictionary "numerics"):
+//   property          meaning                                                  unit  default
+//   stiffnessScale    kn and ks are multiplied by this (a speed knob: the
+//                     stable step grows as 1/sqrt(scale); changes the answer)  -     1
+//   timeStepFactor    deltaT as a fraction of the stable limit                 -     0.2
+//   skin              Verlet skin as a fraction of the smallest diameter       -     0.1
+#pragma once
+
+#include "Box.H"
+#include "ContactLaw.H"
+#include "NeighbourList.H"
+#include "Particles.H"
+
+#include <functional>
+#include <vector>
+
+namespace dem
+{
+
+template <int D> struct EngineSettings
+{
+    Vec<D> gravity = gravityDown(); // [m/s^2]
+    double stiffnessScale = 1.0;    // [-] multiplies kn and ks
+    double skin = 0.0;              // [m] Verlet skin; 0 means 0.1 of the smallest diameter
+
+    static Vec<D> gravityDown()
+    {
+        Vec<D> g = Vec<D>::Zero();
+        g[verticalAxis] = -9.81;
+        return g;
+    }
+};
+
+struct Energy
+{
+    double translational = 0.0; // [J]
+    double rotational = 0.0;    // [J]
+    double gravitational = 0.0; // [J] relative to y = 0
+    double elastic = 0.0;       // [J] in the normal and tangential springs of contacts
+    double kinetic() const { return translational + rotational; }
+    double total() const { return translational + rotational + gravitational + elastic; }
+};
+
+template <int D> class Simulation
+{
+public:
+    using VecD = Vec<D>;
+    using SpinD = Spin<D>;
+    // An external force model: adds to particles().force / torque once per step.
+    using ForceHook = std::function<void(Simulation<D>&)>;
+
+    Simulation(const Box<D>& box, const ContactParameters& contact,
+               const EngineSettings<D>& settings = {});
+
+    Particles<D>& particles() { return particles_; }
+    const Particles<D>& particles() const { return particles_; }
+    const Box<D>& box() const { return box_; }
+    const ContactParameters& contact() const { return contact_; }
+    const NeighbourList<D>& neighbours() const { return list_; }
+
+    // Adds a grain at rest; returns its index. Invalidates forces and the neighbour list.
+    std::size_t addGrain(const VecD& x, double radius, double density,
+                         Group group = Group::sand);
+    // Removes the flagged grains (and their contact history).
+    void removeGrains(const std::vector<bool>& remove);
+
+    // Stable limit [s] of the stiffest contact mode on the lightest grain (see docs/numerics.md).
+    double criticalTimeStep() const;
+    // Sets deltaT [s]; throws InputError("deltaT", ...) giving the limit if dt exceeds it.
+    void setTimeStep(double dt);
+    double timeStep() const { return dt_; }
+
+    void addForceHook(ForceHook hook) { hooks_.push_back(std::move(hook)); }
+
+    void step();
+    void run(long steps);
+
+    double time() const { return time_; }
+    long steps() const { return steps_; }
+    double skin() const { return skin_; }
+    double normalStiffness() const { return kn_; }
+    double tangentialStiffness() const { return ks_; }
+
+    Energy energy() const;
+    double maxSpeed() const;
+    // Number of touching grain pairs (wall contacts not counted).
+    std::size_t contacts() const;
+    // Contacts of each grain with other grains (for the coordination number).
+    std::vector<int> contactsPerGrain() const;
+
+private:
+    Box<D> box_;
+    ContactParameters contact_;
+    EngineSettings<D> settings_;
+    Particles<D> particles_;
+    NeighbourList<D> list_;
+    std::vector<VecD> positionAtBuild_;
+    std::vector<VecD> wallShear_[2]; // tangential springs with the bottom [0] and top [1] walls
+    std::vector<ForceHook> hooks_;
+
+    double kn_ = 0.0, ks_ = 0.0; // [N/m] after the stiffness scale
+    double skin_ = 0.0;
+    double dt_ = 0.0;
+    double time_ = 0.0;
+    long steps_ = 0;
+    bool forcesValid_ = false;
+    bool timeStepChecked_ = false;
+    double maxDisplacement2_ = 0.0;
+
+    void rebuild();
+    void computeForces();
+    void pairForces();
+    void wallForces();
+    void halfKickAndDrift();
+    void halfKick();
+    void checkTimeStep() const;
+    void checkFinite() const;
+};
+
+} // namespace dem

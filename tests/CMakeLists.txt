@@ -1,0 +1,6 @@
+# The test suite: GoogleTest unit and validation tests of libdem (label "dem"), OpenFOAM tool-chain
+# and coupling tests (label "foam"), case smoke tests (label "case").
+add_subdirectory(dem)
+if(ENTRAIN_WITH_OPENFOAM)
+  add_subdirectory(foam)
+endif()

@@ -1,0 +1,12 @@
+# Analytic and invariant tests of the DEM engine, each in 2D and 3D.
+add_executable(demTests
+  TestContactLaw.C
+  TestCollision.C
+  TestEnergy.C
+  TestFriction.C
+  TestNeighbourList.C
+  TestTimeStep.C
+)
+target_link_libraries(demTests PRIVATE dem GTest::gtest_main)
+target_compile_options(demTests PRIVATE ${ENTRAIN_CXX_WARNINGS})
+gtest_discover_tests(demTests PROPERTIES LABELS dem)
