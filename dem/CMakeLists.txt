@@ -4,6 +4,7 @@ add_library(dem
   Particles.C
   ContactLaw.C
   NeighbourList.C
+  ParallelBond.C
   Simulation.C
 )
 target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 
 namespace dem
 {
@@ -62,9 +63,128 @@ template <int D> void Simulation<D>::removeGrains(const std::vector<bool>& remov
         }
         w.swap(kept);
     }
+    std::vector<int> newIndex(particles_.size(), -1);
+    for (std::size_t k = 0; k < keep.size(); ++k)
+    {
+        newIndex[keep[k]] = static_cast<int>(k);
+    }
+    std::vector<Bond<D>> kept;
+    for (Bond<D> b : bonds_)
+    {
+        if (newIndex[b.i] >= 0 && newIndex[b.j] >= 0)
+        {
+            b.i = newIndex[b.i];
+            b.j = newIndex[b.j];
+            kept.push_back(b);
+        }
+    }
+    bonds_.swap(kept);
     particles_.removeIf(remove);
     forcesValid_ = false;
     timeStepChecked_ = false;
+}
+
+template <int D> void Simulation<D>::fixGrain(std::size_t i)
+{
+    particles_.inverseMass[i] = 0.0;
+    particles_.inverseInertia[i] = 0.0;
+    particles_.velocity[i].setZero();
+    particles_.angularVelocity[i] = Space<D>::zeroSpin();
+}
+
+template <int D> void Simulation<D>::setBondParameters(const BondParameters& b)
+{
+    b.validate();
+    bondParameters_ = b;
+    timeStepChecked_ = false;
+}
+
+template <int D> double Simulation<D>::bondNormalStiffness(double ri, double rj) const
+{
+    return bondParameters_.youngsModulus / (ri + rj); // kn_b = E / L, L the centre distance
+}
+
+template <int D>
+std::size_t Simulation<D>::addBond(std::size_t i, std::size_t j, double radius,
+                                   double normalStrength, double shearStrength)
+{
+    requirePositive("crust/bondRadius", radius);
+    Bond<D> b;
+    b.i = static_cast<std::int32_t>(i);
+    b.j = static_cast<std::int32_t>(j);
+    b.radius = radius;
+    b.normalStrength = normalStrength;
+    b.shearStrength = shearStrength;
+    bonds_.push_back(b);
+    timeStepChecked_ = false;
+    return bonds_.size() - 1;
+}
+
+template <int D> std::size_t Simulation<D>::intactBonds() const
+{
+    std::size_t n = 0;
+    for (const auto& b : bonds_)
+    {
+        n += !b.broken;
+    }
+    return n;
+}
+
+template <int D> std::vector<ContactRecord<D>> Simulation<D>::contactHistory() const
+{
+    std::vector<ContactRecord<D>> out;
+    const auto& list = list_;
+    for (std::size_t i = 0; i + 1 < list.offset.size(); ++i)
+    {
+        for (int k = list.offset[i]; k < list.offset[i + 1]; ++k)
+        {
+            if (list.shear[k].squaredNorm() > 0.0)
+            {
+                out.push_back({particles_.id[i], particles_.id[list.partner[k]], list.shear[k]});
+            }
+        }
+    }
+    return out;
+}
+
+template <int D>
+void Simulation<D>::restoreContactHistory(const std::vector<ContactRecord<D>>& records)
+{
+    rebuild();
+    std::unordered_map<std::int64_t, int> index;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+    {
+        index[particles_.id[i]] = static_cast<int>(i);
+    }
+    auto& list = list_;
+    for (const auto& rec : records)
+    {
+        const auto a = index.find(rec.idA), b = index.find(rec.idB);
+        if (a == index.end() || b == index.end())
+        {
+            throw InputError("contactHistory", "a contact names a grain that does not exist");
+        }
+        bool found = false;
+        for (int pass = 0; pass < 2 && !found; ++pass)
+        {
+            const int i = pass == 0 ? a->second : b->second;
+            const int j = pass == 0 ? b->second : a->second;
+            for (int k = list.offset[i]; k < list.offset[i + 1]; ++k)
+            {
+                if (list.partner[k] == j)
+                {
+                    list.shear[k] = pass == 0 ? rec.shear : VecD(-rec.shear);
+                    found = true;
+                    break;
+                }
+            }
+        }
+        if (!found)
+        {
+            throw InputError("contactHistory", "a saved contact is not among the neighbours");
+        }
+    }
+    computeForces(false);
 }
 
 template <int D> double Simulation<D>::criticalTimeStep() const
@@ -85,9 +205,23 @@ template <int D> double Simulation<D>::criticalTimeStep() const
         return omega2 > 0.0 ? 2.0 / std::sqrt(omega2) * (std::sqrt(1.0 + beta * beta) - beta)
                             : std::numeric_limits<double>::infinity();
     };
-    const double normal = limit(2.0 * kn_ / lightest, contact_.normalDampingRatio);
-    const double tangential = limit(7.0 * ks_ / lightest, contact_.tangentialDampingRatio);
-    return std::min(normal, tangential);
+    // A bond acts in parallel with the contact: its stiffnesses add. Its bending spring
+    // k_b I_b turns both grains (1/I per grain = 5/(2 m r^2)).
+    double bondNormal = 0.0, bondShear = 0.0, bondBending = 0.0;
+    for (const auto& b : bonds_)
+    {
+        const double ri = particles_.radius[b.i], rj = particles_.radius[b.j];
+        const double kb = bondNormalStiffness(ri, rj);
+        const double r = std::min(ri, rj);
+        bondNormal = std::max(bondNormal, kb * bond::area(b.radius));
+        bondShear = std::max(bondShear, kb / bondParameters_.stiffnessRatio * bond::area(b.radius));
+        bondBending = std::max(bondBending, kb * bond::secondMoment(b.radius) / (r * r));
+    }
+    const double normal = limit(2.0 * (kn_ + bondNormal) / lightest, contact_.normalDampingRatio);
+    const double tangential =
+        limit(7.0 * (ks_ + bondShear) / lightest, contact_.tangentialDampingRatio);
+    const double bending = limit(5.0 * bondBending / lightest, 0.0);
+    return std::min({normal, tangential, bending});
 }
 
 template <int D> void Simulation<D>::setTimeStep(double dt)
@@ -185,8 +319,9 @@ template <int D> void Simulation<D>::halfKick()
     }
 }
 
-template <int D> void Simulation<D>::computeForces()
+template <int D> void Simulation<D>::computeForces(bool advanceHistory)
 {
+    const double historyDt = advanceHistory ? dt_ : 0.0;
     auto& p = particles_;
     const VecD g = settings_.gravity;
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -194,8 +329,9 @@ template <int D> void Simulation<D>::computeForces()
         p.force[i] = p.mass[i] * g;
         p.torque[i] = Space<D>::zeroSpin();
     }
-    pairForces();
-    wallForces();
+    pairForces(historyDt);
+    wallForces(historyDt);
+    bondForces(historyDt);
     for (auto& hook : hooks_)
     {
         hook(*this);
@@ -203,7 +339,7 @@ template <int D> void Simulation<D>::computeForces()
     forcesValid_ = true;
 }
 
-template <int D> void Simulation<D>::pairForces()
+template <int D> void Simulation<D>::pairForces(double historyDt)
 {
     auto& p = particles_;
     auto& list = list_;
@@ -211,7 +347,7 @@ template <int D> void Simulation<D>::pairForces()
     const double twoBetaN = 2.0 * contact_.normalDampingRatio;
     const double twoBetaS = 2.0 * contact_.tangentialDampingRatio;
     const double mu = contact_.friction;
-    const double kn = kn_, ks = ks_, dt = dt_;
+    const double kn = kn_, ks = ks_, dt = historyDt;
 
     const VecD* x = p.position.data();
     const VecD* v = p.velocity.data();
@@ -273,7 +409,7 @@ template <int D> void Simulation<D>::pairForces()
     }
 }
 
-template <int D> void Simulation<D>::wallForces()
+template <int D> void Simulation<D>::wallForces(double historyDt)
 {
     auto& p = particles_;
     const double twoBetaN = 2.0 * contact_.normalDampingRatio;
@@ -305,12 +441,91 @@ template <int D> void Simulation<D>::wallForces()
             const VecD vt = vRel - vn * nrm;
             const double fn =
                 contact::normalForce(kn_, twoBetaN * sqrtKn * sqrtMass, overlap, -vn);
-            const VecD ft = contact::tangentialForce(shear, nrm, vt, dt_, ks_,
+            const VecD ft = contact::tangentialForce(shear, nrm, vt, historyDt, ks_,
                                                      twoBetaS * sqrtKs * sqrtMass,
                                                      mu * std::max(fn, 0.0));
             p.force[i] += fn * nrm + ft;
             p.torque[i] -= ri * Space<D>::cross(nrm, ft);
         }
+    }
+}
+
+template <int D> void Simulation<D>::bondForces(double historyDt)
+{
+    auto& p = particles_;
+    const double youngs = bondParameters_.youngsModulus;
+    const double shearRatio = 1.0 / bondParameters_.stiffnessRatio;
+    for (auto& b : bonds_)
+    {
+        if (b.broken)
+        {
+            continue;
+        }
+        const int i = b.i, j = b.j;
+        const double ri = p.radius[i], rj = p.radius[j];
+        const VecD d = box_.minimumImage(p.position[i], p.position[j]);
+        const VecD nrm = d.normalized(); // from j to i
+        const SpinD armSpin = ri * p.angularVelocity[i] + rj * p.angularVelocity[j];
+        const VecD vRel = p.velocity[i] - p.velocity[j] - Space<D>::spinCross(armSpin, nrm);
+        const double vn = vRel.dot(nrm);
+        const VecD vt = vRel - vn * nrm;
+
+        const double kn = youngs / (ri + rj); // [Pa/m] per area, E / L
+        const double ks = kn * shearRatio;
+        const double area = bond::area(b.radius);
+        const double inertia = bond::secondMoment(b.radius);
+
+        b.normalForce -= kn * area * vn * historyDt;
+        // Keep the shear force in the current tangent plane, with its length.
+        const double fs2 = b.shearForce.squaredNorm();
+        if (fs2 > 0.0)
+        {
+            b.shearForce -= nrm * nrm.dot(b.shearForce);
+            const double projected2 = b.shearForce.squaredNorm();
+            if (projected2 > 0.0)
+            {
+                b.shearForce *= std::sqrt(fs2 / projected2);
+            }
+        }
+        b.shearForce -= ks * area * vt * historyDt;
+
+        const SpinD turn = (p.angularVelocity[i] - p.angularVelocity[j]) * historyDt;
+        double bending = 0.0, twist = 0.0;
+        if constexpr (D == 2)
+        {
+            b.moment -= kn * inertia * turn; // all in-plane turning bends the bond
+            bending = std::abs(b.moment);
+        }
+        else
+        {
+            const double twistTurn = turn.dot(nrm);
+            const VecD oldTwist = b.moment.dot(nrm) * nrm;
+            VecD bend = b.moment - oldTwist;
+            bend -= kn * inertia * (turn - twistTurn * nrm);
+            const VecD twistMoment =
+                oldTwist - ks * bond::polarMoment(b.radius) * twistTurn * nrm;
+            b.moment = bend + twistMoment;
+            bending = bend.norm();
+            twist = twistMoment.norm();
+        }
+
+        const double sigma = bond::tensileStress(b.normalForce, bending, b.radius);
+        const double tau = bond::shearStress(b.shearForce.norm(), twist, b.radius);
+        if (sigma > b.normalStrength || tau > b.shearStrength)
+        {
+            b.broken = true;
+            b.normalForce = 0.0;
+            b.shearForce.setZero();
+            b.moment = Space<D>::zeroSpin();
+            ++bondsBroken_;
+            continue;
+        }
+        const VecD f = b.normalForce * nrm + b.shearForce;
+        p.force[i] += f;
+        p.force[j] -= f;
+        const SpinD nxf = Space<D>::cross(nrm, b.shearForce);
+        p.torque[i] += -ri * nxf + b.moment;
+        p.torque[j] += -rj * nxf - b.moment;
     }
 }
 
@@ -324,7 +539,7 @@ template <int D> void Simulation<D>::step()
     if (!forcesValid_)
     {
         rebuild();
-        computeForces();
+        computeForces(false);
     }
     halfKickAndDrift();
     if (4.0 * maxDisplacement2_ > skin_ * skin_) // a grain moved more than half the skin

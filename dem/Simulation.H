@@ -13,6 +13,7 @@
 #include "Box.H"
 #include "ContactLaw.H"
 #include "NeighbourList.H"
+#include "ParallelBond.H"
 #include "Particles.H"
 
 #include <functional>
@@ -33,6 +34,13 @@ template <int D> struct EngineSettings
         g[verticalAxis] = -9.81;
         return g;
     }
+};
+
+// The tangential spring of one touching pair, by global ids (for saving and restoring a state).
+template <int D> struct ContactRecord
+{
+    std::int64_t idA = 0, idB = 0; // the spring belongs to the pair vector x_A - x_B
+    Vec<D> shear = Vec<D>::Zero();
 };
 
 struct Energy
@@ -65,8 +73,34 @@ public:
     // Adds a grain at rest; returns its index. Invalidates forces and the neighbour list.
     std::size_t addGrain(const VecD& x, double radius, double density,
                          Group group = Group::sand);
-    // Removes the flagged grains (and their contact history).
+    // Removes the flagged grains (and their contact history and bonds).
     void removeGrains(const std::vector<bool>& remove);
+    // A fixed grain keeps its position and spin (infinite mass and inertia).
+    void fixGrain(std::size_t i);
+
+    // Bonds: the parameters apply to every bond; each bond has its own radius and strengths.
+    void setBondParameters(const BondParameters& b);
+    const BondParameters& bondParameters() const { return bondParameters_; }
+    // Glues grains i and j with a parallel bond carrying no load yet; returns its index.
+    std::size_t addBond(std::size_t i, std::size_t j, double radius, double normalStrength,
+                        double shearStrength);
+    const std::vector<Bond<D>>& bonds() const { return bonds_; }
+    std::vector<Bond<D>>& bonds() { return bonds_; }
+    std::size_t intactBonds() const;
+    std::size_t bondsBroken() const { return bondsBroken_; }
+    // Bond normal stiffness per area [Pa/m] of a bond between grains of radii ri and rj.
+    double bondNormalStiffness(double ri, double rj) const;
+
+    // Contact history by grain ids, to save a state and to restore it after loading the grains.
+    std::vector<ContactRecord<D>> contactHistory() const;
+    void restoreContactHistory(const std::vector<ContactRecord<D>>& records);
+    std::vector<VecD>& wallShear(int wall) { return wallShear_[wall]; }
+    const std::vector<VecD>& wallShear(int wall) const { return wallShear_[wall]; }
+    void setTime(double t, long steps)
+    {
+        time_ = t;
+        steps_ = steps;
+    }
 
     // Stable limit [s] of the stiffest contact mode on the lightest grain (see docs/numerics.md).
     double criticalTimeStep() const;
@@ -101,6 +135,9 @@ private:
     std::vector<VecD> positionAtBuild_;
     std::vector<VecD> wallShear_[2]; // tangential springs with the bottom [0] and top [1] walls
     std::vector<ForceHook> hooks_;
+    BondParameters bondParameters_;
+    std::vector<Bond<D>> bonds_;
+    std::size_t bondsBroken_ = 0;
 
     double kn_ = 0.0, ks_ = 0.0; // [N/m] after the stiffness scale
     double skin_ = 0.0;
@@ -112,9 +149,12 @@ private:
     double maxDisplacement2_ = 0.0;
 
     void rebuild();
-    void computeForces();
-    void pairForces();
-    void wallForces();
+    // advanceHistory = false evaluates the forces of the current state without adding the step's
+    // increments to the springs and bonds (the first evaluation, after a change of the grains).
+    void computeForces(bool advanceHistory = true);
+    void pairForces(double historyDt);
+    void wallForces(double historyDt);
+    void bondForces(double historyDt);
     void halfKickAndDrift();
     void halfKick();
     void checkTimeStep() const;

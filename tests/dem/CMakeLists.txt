@@ -5,6 +5,7 @@ add_executable(demTests
   TestEnergy.C
   TestFriction.C
   TestNeighbourList.C
+  TestParallelBond.C
   TestTimeStep.C
 )
 target_link_libraries(demTests PRIVATE dem GTest::gtest_main)

@@ -1,0 +1,180 @@
+// Parallel bonds: a bonded pair breaks in tension at sigma_c A, in shear at tau_c A and in
+// bending at M = sigma_c I_b / r_b, then interacts by contact only; a bonded chain deflects as an
+// Euler–Bernoulli cantilever; the bond radius follows from the crust strength.
+#include "TestHelpers.H"
+
+#include <gtest/gtest.h>
+
+using namespace dem;
+using namespace dem::test;
+
+template <class T> class ParallelBondTest : public ::testing::Test
+{
+};
+using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
+TYPED_TEST_SUITE(ParallelBondTest, Dimensions);
+
+namespace
+{
+constexpr double strength = 4.5e4; // [Pa] sigma_c = tau_c, one value so the break is exact
+constexpr double bondRadius = 0.5 * radius;
+
+// Two touching grains, bonded, both held kinematically (fixed grains keep the velocity given).
+template <int D> Simulation<D> bondedPair()
+{
+    EngineSettings<D> s;
+    s.gravity.setZero();
+    Simulation<D> sim(box<D>(20 * diameter, 20 * diameter, 20 * diameter), ContactParameters{}, s);
+    sim.addGrain(vec<D>(10 * diameter, 10 * diameter, 10 * diameter), radius, density);
+    sim.addGrain(vec<D>(9 * diameter, 10 * diameter, 10 * diameter), radius, density);
+    sim.addBond(0, 1, bondRadius, strength, strength);
+    sim.fixGrain(0);
+    sim.fixGrain(1);
+    sim.setTimeStep(0.2 * sim.criticalTimeStep());
+    return sim;
+}
+
+// Runs until the bond breaks; returns the value of load(bond) one step before.
+template <int D, class Load> double loadAtBreak(Simulation<D>& sim, Load load)
+{
+    double last = 0.0;
+    for (long step = 0; step < 10000000 && !sim.bonds()[0].broken; ++step)
+    {
+        last = load(sim.bonds()[0]);
+        sim.step();
+    }
+    EXPECT_TRUE(sim.bonds()[0].broken);
+    EXPECT_EQ(sim.bondsBroken(), 1u);
+    return last;
+}
+} // namespace
+
+TYPED_TEST(ParallelBondTest, BreaksInTensionAtSigmaCTimesArea)
+{
+    constexpr int D = TypeParam::value;
+    auto sim = bondedPair<D>();
+    sim.particles().velocity[0][0] = 0.01; // [m/s] grain 0 pulled away along the bond axis
+    const double f = loadAtBreak(sim, [](const Bond<D>& b) { return -b.normalForce; });
+    EXPECT_NEAR(f / (strength * bond::area(bondRadius)), 1.0, 0.005);
+    // After the break the grains are apart: no force at all.
+    sim.step();
+    EXPECT_NEAR(sim.particles().force[0].norm(), 0.0, 1e-30);
+}
+
+TYPED_TEST(ParallelBondTest, BreaksInShearAtTauCTimesArea)
+{
+    constexpr int D = TypeParam::value;
+    auto sim = bondedPair<D>();
+    sim.particles().velocity[0][1] = 0.01; // across the bond axis, no spin
+    const double f = loadAtBreak(sim, [](const Bond<D>& b) { return b.shearForce.norm(); });
+    EXPECT_NEAR(f / (strength * bond::area(bondRadius)), 1.0, 0.005);
+}
+
+TYPED_TEST(ParallelBondTest, BreaksInBendingAtSigmaCIOverR)
+{
+    constexpr int D = TypeParam::value;
+    auto sim = bondedPair<D>();
+    // Opposite spins about z: the contact points do not slip, the bond only bends.
+    if constexpr (D == 2)
+    {
+        sim.particles().angularVelocity[0] = 10.0;
+        sim.particles().angularVelocity[1] = -10.0;
+    }
+    else
+    {
+        sim.particles().angularVelocity[0][2] = 10.0;
+        sim.particles().angularVelocity[1][2] = -10.0;
+    }
+    const double m = loadAtBreak(sim, [](const Bond<D>& b) {
+        if constexpr (D == 2)
+        {
+            return std::abs(b.moment);
+        }
+        else
+        {
+            return b.moment.norm();
+        }
+    });
+    const double expected = strength * bond::secondMoment(bondRadius) / bondRadius;
+    EXPECT_NEAR(m / expected, 1.0, 0.005);
+    EXPECT_LT(sim.bonds()[0].shearForce.norm(), 1e-3 * strength * bond::area(bondRadius));
+}
+
+TYPED_TEST(ParallelBondTest, AfterBreakingTheContactLawAloneActs)
+{
+    constexpr int D = TypeParam::value;
+    auto sim = bondedPair<D>();
+    sim.particles().velocity[0][0] = 0.01;
+    loadAtBreak(sim, [](const Bond<D>& b) { return -b.normalForce; });
+    // Push the grains back into each other: the force is the contact's kn * overlap (+ damping).
+    sim.particles().velocity[0][0] = -0.01;
+    const double gap = (sim.particles().position[0] - sim.particles().position[1]).norm() - diameter;
+    sim.run(static_cast<long>((gap + 1e-7) / 0.01 / sim.timeStep()));
+    const double overlap =
+        diameter - (sim.particles().position[0] - sim.particles().position[1]).norm();
+    ASSERT_GT(overlap, 0.0);
+    const double mEff = 0.5 * grainMass();
+    const double expected = 2e6 * overlap + 2 * 0.2 * std::sqrt(2e6 * mEff) * 0.01;
+    EXPECT_NEAR(sim.particles().force[0][0] / expected, 1.0, 1e-3);
+    EXPECT_EQ(sim.intactBonds(), 0u);
+}
+
+TYPED_TEST(ParallelBondTest, ChainDeflectsAsAnEulerBernoulliCantilever)
+{
+    constexpr int D = TypeParam::value;
+    EngineSettings<D> s;
+    s.gravity.setZero();
+    const int bonds = 10;
+    const double spacing = 1.001 * diameter; // a hair apart: bonds only, no contacts
+    Simulation<D> sim(box<D>(40 * diameter, 40 * diameter, 40 * diameter), ContactParameters{}, s);
+    BondParameters bp;
+    bp.youngsModulus = 1e8; // [Pa] stiffer than Table 1 so the test is short; physics the same
+    sim.setBondParameters(bp);
+    for (int k = 0; k <= bonds; ++k)
+    {
+        sim.addGrain(vec<D>(5 * diameter + k * spacing, 20 * diameter, 20 * diameter), radius,
+                     density);
+        if (k > 0)
+        {
+            sim.addBond(k - 1, k, bondRadius, 1e12, 1e12);
+        }
+    }
+    sim.fixGrain(0); // the clamp
+    const double length = bonds * spacing;
+    const double inertia = bond::secondMoment(bondRadius);
+    const double load = 1e-3 * 3.0 * bp.youngsModulus * inertia / (length * length); // tip 1e-3 L
+    // Tip load and a viscous damping that brings the chain to rest.
+    const double rate = 2.0 * std::sqrt(3.0 * bp.youngsModulus * inertia / std::pow(length, 3) /
+                                        (0.25 * bonds * grainMass()));
+    sim.addForceHook([&](Simulation<D>& sm) {
+        auto& p = sm.particles();
+        p.force[bonds][verticalAxis] -= load;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            p.force[i] -= rate * p.mass[i] * p.velocity[i];
+            p.torque[i] -= rate * 0.4 * p.mass[i] * radius * radius * p.angularVelocity[i];
+        }
+    });
+    sim.setTimeStep(0.5 * sim.criticalTimeStep());
+    const double period = 2 * M_PI / (0.5 * rate);
+    sim.run(static_cast<long>(10 * period / sim.timeStep()));
+    const double deflection = 20 * diameter - sim.particles().position[bonds][verticalAxis];
+    // Each bond is a rotational spring E I_b / L with L = 2r = d; the chain's pitch is 1.001 d.
+    const double eulerBernoulli = load * std::pow(length, 3) / (3.0 * bp.youngsModulus * inertia);
+    EXPECT_NEAR(deflection / eulerBernoulli, 1.0, 0.05);
+    EXPECT_LT(sim.maxSpeed(), 1e-3 * deflection / period); // at rest: static deflection
+}
+
+TEST(ParallelBond, RadiusFromCrustStrength)
+{
+    const double weight = grainMass() * 9.81; // G [N]
+    const BondParameters bp;                  // Table 1: sigma_c in 4e4..5e4 Pa
+    for (double cs : {100.0, 500.0})
+    {
+        const double rb = bondRadiusFromStrength(cs, weight, bp.meanNormalStrength());
+        EXPECT_NEAR(bp.meanNormalStrength() * M_PI * rb * rb / (cs * weight), 1.0, 1e-12);
+    }
+    // DESIGN §4: for CS = 100 the bond radius is about 0.09 r.
+    EXPECT_NEAR(bondRadiusFromStrength(100, weight, 4.5e4) / radius, 0.087, 0.002);
+    EXPECT_EQ(bondRadiusFromStrength(0, weight, 4.5e4), 0.0);
+}
