@@ -74,9 +74,12 @@ inline VecT tangentialForce(VecT& shear, const VecT& normal, const VecT& slipVel
                             double stiffness, double damping, double coulombLimit)
 {
     const double length2 = shear.squaredNorm();
-    if (length2 > 0.0)
+    const double along = normal.dot(shear);
+    // The turn per step is tiny: when the spring's component along the normal is below 1e-6 of
+    // its length, rescaling would change it by less than 1e-12 and is skipped (no sqrt).
+    if (along * along > 1e-12 * length2)
     {
-        shear -= normal * normal.dot(shear);
+        shear -= normal * along;
         const double projected2 = shear.squaredNorm();
         if (projected2 > 0.0)
         {

@@ -4,6 +4,7 @@
 #include "Error.H"
 
 #include <algorithm>
+#include <cmath>
 #include <cassert>
 #include <sstream>
 
@@ -142,6 +143,7 @@ template <int D> void NeighbourList<D>::build(const Particles<D>& p, const Box<D
     partner.clear();
     image.clear();
     shear.clear();
+    sqrtEffectiveMass.clear();
 
     static const auto stencil = halfStencil<D>();
     for (int i = 0; i < n; ++i)
@@ -199,6 +201,8 @@ template <int D> void NeighbourList<D>::build(const Particles<D>& p, const Box<D
                     bool flipped = false;
                     const VecD* old = oldHistory(i, j, flipped);
                     shear.push_back(old ? (flipped ? VecD(-*old) : *old) : VecD(VecD::Zero()));
+                    const double mi = p.mass[i], mj = p.mass[j];
+                    sqrtEffectiveMass.push_back(std::sqrt(mi * mj / (mi + mj)));
                 }
             }
         }
@@ -219,6 +223,7 @@ template <int D> void NeighbourList<D>::permute(const std::vector<std::size_t>& 
     std::vector<int> newPartner;
     std::vector<std::uint8_t> newImage;
     std::vector<VecD> newShear;
+    std::vector<double> newMass;
     for (std::size_t k = 0; k < order.size(); ++k)
     {
         const int i = static_cast<int>(order[k]);
@@ -229,6 +234,7 @@ template <int D> void NeighbourList<D>::permute(const std::vector<std::size_t>& 
                 newPartner.push_back(newIndex[partner[e]]);
                 newImage.push_back(image[e]);
                 newShear.push_back(shear[e]);
+                newMass.push_back(sqrtEffectiveMass[e]);
             }
         }
         newOffset[k + 1] = static_cast<int>(newPartner.size());
@@ -237,6 +243,7 @@ template <int D> void NeighbourList<D>::permute(const std::vector<std::size_t>& 
     partner.swap(newPartner);
     image.swap(newImage);
     shear.swap(newShear);
+    sqrtEffectiveMass.swap(newMass);
     oldOffset_.clear();
     oldPartner_.clear();
     oldShear_.clear();

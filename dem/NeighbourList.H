@@ -24,6 +24,7 @@ public:
     // The pair vector is x_i - (x_partner + shift[image]).
     std::vector<std::uint8_t> image;
     std::vector<VecD> shear; // [m] tangential spring of the pair, zero when not touching
+    std::vector<double> sqrtEffectiveMass; // [sqrt(kg)] of the pair, for the dashpots
 
     // Periodic shifts by image code: sx+1 in 2D, (sx+1) + 3 (sz+1) in 3D, with sx, sz in {-1, 0, 1}.
     std::array<VecD, D == 2 ? 3 : 9> shift;

@@ -84,6 +84,29 @@ template <int D> void Simulation<D>::removeGrains(const std::vector<bool>& remov
     timeStepChecked_ = false;
 }
 
+template <int D> void Simulation<D>::setStiffnessScale(double scale)
+{
+    requirePositive("numerics/stiffnessScale", scale);
+    const double springRatio = settings_.stiffnessScale / scale;
+    settings_.stiffnessScale = scale;
+    kn_ = contact_.normalStiffness * scale;
+    ks_ = contact_.tangentialStiffness * scale;
+    for (auto& s : list_.shear)
+    {
+        s *= springRatio;
+    }
+    for (auto& w : wallShear_)
+    {
+        for (auto& s : w)
+        {
+            s *= springRatio;
+        }
+    }
+    forcesValid_ = false;
+    timeStepChecked_ = false;
+    dt_ = 0.0;
+}
+
 template <int D> void Simulation<D>::fixGrain(std::size_t i)
 {
     particles_.inverseMass[i] = 0.0;
@@ -147,8 +170,7 @@ template <int D> std::vector<ContactRecord<D>> Simulation<D>::contactHistory() c
     return out;
 }
 
-template <int D>
-void Simulation<D>::restoreContactHistory(const std::vector<ContactRecord<D>>& records)
+template <int D> void Simulation<D>::restoreState(const std::vector<ContactRecord<D>>& records)
 {
     rebuild();
     std::unordered_map<std::int64_t, int> index;
@@ -274,6 +296,24 @@ template <int D> void Simulation<D>::rebuild()
     }
     list_.build(p, box_, skin_);
     positionAtBuild_ = p.position;
+    // Grains that can touch a wall before the next rebuild (they move less than half the skin).
+    const double height = box_.length[verticalAxis];
+    wallCandidates_.clear();
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const double y = p.position[i][verticalAxis];
+        const bool near = y - p.radius[i] < skin_ ||
+                          (box_.topWall && height - y - p.radius[i] < skin_);
+        if (near)
+        {
+            wallCandidates_.push_back(static_cast<int>(i));
+        }
+        else
+        {
+            wallShear_[0][i].setZero();
+            wallShear_[1][i].setZero();
+        }
+    }
     maxDisplacement2_ = 0.0;
 }
 
@@ -348,12 +388,12 @@ template <int D> void Simulation<D>::pairForces(double historyDt)
     const double twoBetaS = 2.0 * contact_.tangentialDampingRatio;
     const double mu = contact_.friction;
     const double kn = kn_, ks = ks_, dt = historyDt;
+    const double dampN = twoBetaN * std::sqrt(kn), dampS = twoBetaS * std::sqrt(ks);
 
     const VecD* x = p.position.data();
     const VecD* v = p.velocity.data();
     const SpinD* w = p.angularVelocity.data();
     const double* r = p.radius.data();
-    const double* m = p.mass.data();
     VecD* f = p.force.data();
     SpinD* t = p.torque.data();
 
@@ -367,7 +407,7 @@ template <int D> void Simulation<D>::pairForces(double historyDt)
         const VecD xi = x[i];
         const VecD vi = v[i];
         const SpinD wi = w[i];
-        const double ri = r[i], mi = m[i];
+        const double ri = r[i];
         VecD fi = VecD::Zero();
         SpinD ti = Space<D>::zeroSpin();
         for (int k = begin; k < end; ++k)
@@ -378,25 +418,25 @@ template <int D> void Simulation<D>::pairForces(double historyDt)
             const double d2 = d.squaredNorm();
             if (d2 >= reach * reach)
             {
-                list.shear[k].setZero();
+                if ((list.shear[k].array() != 0.0).any())
+                {
+                    list.shear[k].setZero();
+                }
                 continue;
             }
-            const double dist = std::sqrt(d2);
-            const VecD nrm = d / dist; // from j to i
-            const double overlap = reach - dist;
-            const double mEff = mi * m[j] / (mi + m[j]);
-            const double sqrtMass = std::sqrt(mEff);
+            const double inverseDistance = 1.0 / std::sqrt(d2);
+            const VecD nrm = d * inverseDistance; // from j to i
+            const double overlap = reach - d2 * inverseDistance;
+            const double sqrtMass = list.sqrtEffectiveMass[k];
 
             const SpinD armSpin = ri * wi + r[j] * w[j];
             const VecD vRel = vi - v[j] - Space<D>::spinCross(armSpin, nrm);
             const double vn = vRel.dot(nrm);
             const VecD vt = vRel - vn * nrm;
 
-            const double fn = contact::normalForce(kn, twoBetaN * std::sqrt(kn) * sqrtMass,
-                                                   overlap, -vn);
+            const double fn = contact::normalForce(kn, dampN * sqrtMass, overlap, -vn);
             const VecD ft = contact::tangentialForce(list.shear[k], nrm, vt, dt, ks,
-                                                     twoBetaS * std::sqrt(ks) * sqrtMass,
-                                                     mu * std::max(fn, 0.0));
+                                                     dampS * sqrtMass, mu * std::max(fn, 0.0));
             const VecD fc = fn * nrm + ft;
             fi += fc;
             f[j] -= fc;
@@ -419,7 +459,7 @@ template <int D> void Simulation<D>::wallForces(double historyDt)
     const double height = box_.length[verticalAxis];
     const int walls = box_.topWall ? 2 : 1;
 
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (const int i : wallCandidates_)
     {
         const double y = p.position[i][verticalAxis];
         const double ri = p.radius[i];

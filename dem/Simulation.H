@@ -93,7 +93,12 @@ public:
 
     // Contact history by grain ids, to save a state and to restore it after loading the grains.
     std::vector<ContactRecord<D>> contactHistory() const;
-    void restoreContactHistory(const std::vector<ContactRecord<D>>& records);
+    // After loading grains with their forces and torques: rebuilds the neighbour list, restores
+    // the springs, and takes the loaded forces as those of the current state, so that a run
+    // continued from a saved state repeats the original one exactly (save after
+    // refreshNeighbours(), which is what the writers do).
+    void restoreState(const std::vector<ContactRecord<D>>& records);
+    void setBondsBroken(std::size_t n) { bondsBroken_ = n; }
     std::vector<VecD>& wallShear(int wall) { return wallShear_[wall]; }
     const std::vector<VecD>& wallShear(int wall) const { return wallShear_[wall]; }
     void setTime(double t, long steps)
@@ -112,6 +117,13 @@ public:
 
     void step();
     void run(long steps);
+
+    // Changes the stiffness scale, keeping the tangential forces of the springs (their lengths are
+    // rescaled); the time step must be set again.
+    void setStiffnessScale(double scale);
+    double stiffnessScale() const { return settings_.stiffnessScale; }
+    // Rebuilds the neighbour list now (wraps positions into the box).
+    void refreshNeighbours() { rebuild(); }
 
     double time() const { return time_; }
     long steps() const { return steps_; }
@@ -134,6 +146,7 @@ private:
     NeighbourList<D> list_;
     std::vector<VecD> positionAtBuild_;
     std::vector<VecD> wallShear_[2]; // tangential springs with the bottom [0] and top [1] walls
+    std::vector<int> wallCandidates_; // grains within a skin of a wall at the last rebuild
     std::vector<ForceHook> hooks_;
     BondParameters bondParameters_;
     std::vector<Bond<D>> bonds_;

@@ -6,6 +6,7 @@ add_executable(demTests
   TestFriction.C
   TestNeighbourList.C
   TestParallelBond.C
+  TestBed.C
   TestTimeStep.C
 )
 target_link_libraries(demTests PRIVATE dem GTest::gtest_main)

@@ -1,0 +1,37 @@
+// Exposure of grains to the wind: a grain is exposed when part of its upper surface is visible
+// from above (DESIGN §4). Computed with a height map: the box's plan (x in 2D, x–z in 3D) is cut
+// into columns narrower than a grain; in each column the grain whose upper surface is highest
+// there owns the column. A grain's exposed fraction is the share of its plan (its chord in 2D,
+// its projected disc in 3D) that it owns.
+#pragma once
+
+#include "Box.H"
+#include "Particles.H"
+
+#include <vector>
+
+namespace dem
+{
+
+template <int D> class ExposureMap
+{
+public:
+    // columnWidth [m]: width of a column, e.g. a tenth of the smallest diameter (a grain
+    // narrower than a column may own none and read as hidden).
+    ExposureMap(const Box<D>& box, double columnWidth);
+
+    // Fills fraction[i] in [0, 1] for every grain.
+    void compute(const Particles<D>& p, std::vector<double>& fraction);
+
+    double columnWidth() const { return width_; }
+
+private:
+    Box<D> box_;
+    double width_;
+    int columns_[2] = {1, 1};        // along x, and along z in 3D
+    std::vector<double> topHeight_;  // [m] highest surface in each column
+    std::vector<int> owner_;         // grain owning each column, -1 if none
+    std::vector<int> samples_;       // columns inside each grain's plan
+};
+
+} // namespace dem

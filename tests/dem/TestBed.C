@@ -1,0 +1,219 @@
+// Bed creation, figures, crust installation and the bed file.
+#include "Bed.H"
+#include "BedFile.H"
+#include "Exposure.H"
+#include "TestHelpers.H"
+
+#include <cstdio>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <iterator>
+
+using namespace dem;
+using namespace dem::test;
+
+namespace
+{
+// A narrow bed made by the paper's procedure (40 d wide instead of 320 d, grains in proportion).
+template <int D> Simulation<D> narrowBed(BedParameters* used = nullptr)
+{
+    GrainParameters g;
+    BedParameters b;
+    b.length = D == 2 ? 40 : 10;
+    b.width = 10;
+    b.grains = D == 2 ? 1000 : 3000;
+    b.height = D == 2 ? 480 : 200;
+    if (used)
+    {
+        *used = b;
+    }
+    return BedBuilder<D>(g, b, ContactParameters{}, 1.0).create();
+}
+
+std::string tempPath(const std::string& name)
+{
+    return ::testing::TempDir() + name;
+}
+
+std::vector<char> bytes(const std::string& path)
+{
+    std::ifstream in(path, std::ios::binary);
+    return std::vector<char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+} // namespace
+
+TEST(Bed, NarrowPaperBedIsCalmAndHasThePapersPorosity)
+{
+    BedParameters b;
+    const auto sim = narrowBed<2>(&b);
+    const BedSummary s = summarise(sim, diameter, 0.5);
+    EXPECT_LE(s.maxSpeed, b.calmSpeed);
+    EXPECT_GT(s.porosity, 0.45);
+    EXPECT_LT(s.porosity, 0.55);
+    // The cut at H0 = 12 d leaves a surface near 12 d.
+    EXPECT_NEAR(s.surfaceHeight / diameter, 12.0, 1.0);
+    EXPECT_GT(s.coordination, 2.5);
+    EXPECT_GT(s.grains, 300);
+    for (const auto& x : sim.particles().position)
+    {
+        EXPECT_LE(x[verticalAxis], b.cutHeight * diameter + 0.5 * diameter);
+    }
+}
+
+TEST(Bed, ZeroPlaneIsTheSurfaceMinusPDiameters)
+{
+    // A row of touching grains on the floor: every grain is a surface grain, its top at d.
+    Simulation<2> sim(box<2>(20 * diameter, 20 * diameter), ContactParameters{});
+    for (int k = 0; k < 20; ++k)
+    {
+        sim.addGrain(vec<2>((k + 0.5) * diameter, radius), radius, density);
+    }
+    sim.refreshNeighbours();
+    for (double p : {0.0, 0.5, 1.0})
+    {
+        const BedSummary s = summarise(sim, diameter, p);
+        EXPECT_EQ(s.surfaceGrains, 20);
+        EXPECT_NEAR(s.surfaceHeight / diameter, 1.0, 1e-12);
+        EXPECT_NEAR(s.zeroPlane / diameter, 1.0 - p, 1e-12);
+    }
+}
+
+TEST(Bed, CrustIsTheTopCTDiametersWithBondsBetweenTouchingCrustGrains)
+{
+    auto sim = narrowBed<2>();
+    const BedSummary before = summarise(sim, diameter, 0.5);
+    CrustParameters crust;
+    crust.thickness = 3;
+    crust.strength = 100;
+    GrainParameters g;
+    const double rb = installCrust(sim, crust, g, before.surfaceHeight, 7);
+    const double weight = grainMass() * 9.81;
+    EXPECT_NEAR(crust.bond.meanNormalStrength() * M_PI * rb * rb / (100 * weight), 1.0, 1e-12);
+    const auto& p = sim.particles();
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const bool inCrust = p.position[i][verticalAxis] > before.surfaceHeight - 3 * diameter;
+        EXPECT_EQ(p.group[i] == Group::crust, inCrust);
+    }
+    ASSERT_GT(sim.bonds().size(), 0u);
+    for (const auto& b : sim.bonds())
+    {
+        EXPECT_EQ(p.group[b.i], Group::crust);
+        EXPECT_EQ(p.group[b.j], Group::crust);
+        const double gap = sim.box().minimumImage(p.position[b.i], p.position[b.j]).norm() -
+                           p.radius[b.i] - p.radius[b.j];
+        EXPECT_LT(gap, crust.bondGap * diameter);
+        EXPECT_GE(b.normalStrength, 4e4);
+        EXPECT_LE(b.normalStrength, 5e4);
+    }
+    // Roughly one bond per crust grain and more (coordination above 2).
+    const BedSummary after = summarise(sim, diameter, 0.5);
+    EXPECT_GT(after.bonds, after.crustGrains);
+}
+
+TEST(BedFile, RoundTripsBitIdenticallyWithItsHistory)
+{
+    auto sim = narrowBed<2>();
+    CrustParameters crust;
+    crust.thickness = 2;
+    crust.strength = 100;
+    installCrust(sim, crust, GrainParameters{}, summarise(sim, diameter, 0.5).surfaceHeight, 3);
+    sim.setTimeStep(0.2 * sim.criticalTimeStep());
+    sim.run(100); // some spring history and bond load
+    sim.refreshNeighbours();
+    const BedFileInfo info{2, diameter, density, 1, 0, 0};
+    const std::string a = tempPath("bedA.dat"), b = tempPath("bedB.dat");
+    writeBed(a, sim, info);
+    auto copy = readBed<2>(a, ContactParameters{}, EngineSettings<2>{});
+    writeBed(b, copy, info);
+    EXPECT_EQ(bytes(a), bytes(b));
+    EXPECT_EQ(copy.particles().size(), sim.particles().size());
+    EXPECT_EQ(copy.bonds().size(), sim.bonds().size());
+    EXPECT_EQ(copy.contactHistory().size(), sim.contactHistory().size());
+    // Continuing both gives the same trajectory, bit for bit.
+    copy.setTimeStep(sim.timeStep());
+    sim.run(200);
+    copy.run(200);
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    {
+        ASSERT_EQ(sim.particles().position[i], copy.particles().position[i]) << "grain " << i;
+    }
+}
+
+TEST(BedFile, BrokenFilesGiveClearErrors)
+{
+    Simulation<2> sim(box<2>(10 * diameter, 10 * diameter), ContactParameters{});
+    for (int k = 0; k < 5; ++k)
+    {
+        sim.addGrain(vec<2>((k + 0.5) * 2 * diameter, radius), radius, density);
+    }
+    sim.refreshNeighbours();
+    const std::string path = tempPath("bedC.dat");
+    writeBed(path, sim, BedFileInfo{2, diameter, density, 1, 0, 0});
+    const auto good = bytes(path);
+    auto expectError = [&](const std::vector<char>& content, const std::string& words) {
+        const std::string bad = tempPath("bedBad.dat");
+        std::ofstream(bad, std::ios::binary).write(content.data(), content.size());
+        try
+        {
+            readBed<2>(bad, ContactParameters{}, EngineSettings<2>{});
+            ADD_FAILURE() << "no error for a file that should give '" << words << "'";
+        }
+        catch (const BedFileError& e)
+        {
+            EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+        }
+    };
+    expectError({}, "empty");
+    expectError(std::vector<char>(good.begin(), good.begin() + good.size() / 2), "checksum");
+    auto flipped = good;
+    flipped[good.size() / 2] ^= 0x5a;
+    expectError(flipped, "checksum");
+    const std::string text = "FoamFile { version 2.0; }";
+    expectError(std::vector<char>(text.begin(), text.end()), "not a bed file");
+    try
+    {
+        readBed<3>(path, ContactParameters{}, EngineSettings<3>{});
+        ADD_FAILURE() << "a 2D bed was read as 3D";
+    }
+    catch (const BedFileError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("2D bed"), std::string::npos) << e.what();
+    }
+    EXPECT_NEAR(readBedInfo(path).nominalDiameter, diameter, 0.0);
+}
+
+template <class T> class ExposureTest : public ::testing::Test
+{
+};
+using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
+TYPED_TEST_SUITE(ExposureTest, Dimensions);
+
+TYPED_TEST(ExposureTest, CoveredGrainIsHiddenTopOfAPileIsExposed)
+{
+    constexpr int D = TypeParam::value;
+    const double w = 10 * diameter;
+    Particles<D> p;
+    // A buried grain under a lid of grains, and a pile of three with one on top.
+    p.add(vec<D>(2 * diameter, radius, 2 * diameter), radius, density, Group::sand, 0);
+    for (int a = -1; a <= 1; ++a)
+    {
+        for (int b = (D == 3 ? -1 : 0); b <= (D == 3 ? 1 : 0); ++b)
+        {
+            p.add(vec<D>((2 + 0.9 * a) * diameter, 3 * radius, (2 + 0.9 * b) * diameter), radius,
+                  density, Group::sand, 1);
+        }
+    }
+    const std::size_t top = p.add(vec<D>(7 * diameter, 3 * radius, 7 * diameter), radius,
+                                  density, Group::sand, 2);
+    const std::size_t base = p.add(vec<D>(7 * diameter, radius, 7 * diameter), radius, density,
+                                   Group::sand, 3);
+    ExposureMap<D> map(box<D>(w, w, w), 0.05 * diameter);
+    std::vector<double> f;
+    map.compute(p, f);
+    EXPECT_EQ(f[0], 0.0);                      // fully covered: no drag
+    EXPECT_NEAR(f[top], 1.0, 1e-12);           // top of the pile: all of it visible
+    EXPECT_EQ(f[base], 0.0);                   // right under it
+    EXPECT_GT(f[1], 0.0);                      // the lid is visible
+}
