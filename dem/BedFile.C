@@ -204,7 +204,7 @@ void writeBed(const std::string& path, const Simulation<D>& sim, const BedFileIn
         w.put(static_cast<std::int64_t>(p.id[i]));
         w.put(static_cast<std::uint8_t>(p.group[i]));
         w.put(p.radius[i]);
-        w.put(p.mass[i] / Particles<D>::sphereMass(p.radius[i], 1.0)); // density
+        w.put(p.mass[i]);
         w.put(static_cast<std::uint8_t>(p.inverseMass[i] == 0.0));  // fixed
         w.putVec<D>(p.position[i]);
         w.putVec<D>(p.velocity[i]);
@@ -290,10 +290,18 @@ Simulation<D> readBed(const std::string& path, const ContactParameters& contact,
         const auto id = r.get<std::int64_t>();
         const auto group = static_cast<Group>(r.get<std::uint8_t>());
         const double radius = r.getFinite("radius");
-        const double density = r.getFinite("density");
+        const double mass = r.getFinite("mass");
         fixed.push_back(r.get<std::uint8_t>() != 0);
         const Vec<D> x = r.getVec<D>("position");
-        const std::size_t i = sim.addGrain(x, radius, density, group);
+        if (!(radius > 0.0) || !(mass > 0.0))
+        {
+            throw BedFileError(path, "corrupted: a grain with a radius or mass <= 0");
+        }
+        const std::size_t i =
+            sim.addGrain(x, radius, mass / Particles<D>::sphereMass(radius, 1.0), group);
+        p.mass[i] = mass; // exactly as saved (the density above may round)
+        p.inverseMass[i] = 1.0 / mass;
+        p.inverseInertia[i] = 1.0 / (0.4 * mass * radius * radius);
         p.id[i] = id;
         p.velocity[i] = r.getVec<D>("velocity");
         p.angularVelocity[i] = r.getSpin<D>("angular velocity");

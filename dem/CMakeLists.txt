@@ -8,6 +8,7 @@ add_library(dem
   Exposure.C
   Bed.C
   BedFile.C
+  Entrainment.C
   Simulation.C
 )
 target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

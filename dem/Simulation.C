@@ -206,7 +206,7 @@ template <int D> void Simulation<D>::restoreState(const std::vector<ContactRecor
             throw InputError("contactHistory", "a saved contact is not among the neighbours");
         }
     }
-    computeForces(false);
+    forcesValid_ = true; // the loaded forces are those of this state
 }
 
 template <int D> double Simulation<D>::criticalTimeStep() const

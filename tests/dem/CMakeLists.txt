@@ -7,6 +7,7 @@ add_executable(demTests
   TestNeighbourList.C
   TestParallelBond.C
   TestBed.C
+  TestWind.C
   TestTimeStep.C
 )
 target_link_libraries(demTests PRIVATE dem GTest::gtest_main)

@@ -1,0 +1,83 @@
+// Wind drag on the exposed grains and the measurement of entrainment (DESIGN §4).
+//   WindDrag           a force hook: log-law wind at each exposed grain's centre, Schiller–Naumann
+//                      drag; exposure recomputed from a height map every exposureInterval steps;
+//                      a grain that has been entrained is always exposed.
+//   EntrainmentMonitor records each grain once, at the step its bottom (y - r) first rises above
+//                      the bed surface: time, id, group, position, velocity, take-off speed
+//                      sqrt(u^2 + w^2) and angle atan2(w, u).
+#pragma once
+
+#include "Exposure.H"
+#include "Simulation.H"
+#include "Wind.H"
+
+#include <cstdint>
+#include <vector>
+
+namespace dem
+{
+
+template <int D> struct TakeoffEvent
+{
+    double time = 0.0;
+    std::int64_t id = 0;
+    Group group = Group::sand;
+    Vec<D> position = Vec<D>::Zero();
+    Vec<D> velocity = Vec<D>::Zero();
+    double speed = 0.0;    // [m/s] sqrt(u^2 + w^2), u streamwise, w vertical
+    double angleDeg = 0.0; // [deg] atan2(w, u)
+};
+
+template <int D> class EntrainmentMonitor
+{
+public:
+    // surfaceHeight [m]: the mean top of the initial surface grains.
+    explicit EntrainmentMonitor(double surfaceHeight) : surface_(surfaceHeight) {}
+
+    // Records the grains that took off since the last call; returns how many did.
+    std::size_t check(const Simulation<D>& sim);
+
+    const std::vector<TakeoffEvent<D>>& events() const { return events_; }
+    std::vector<TakeoffEvent<D>>& events() { return events_; }
+    // Entrained flags by local index (valid while the grains are not reordered).
+    const std::vector<bool>& entrained() const { return entrained_; }
+    // Restores the flags after a restart, from the ids of the recorded events.
+    void restore(const Simulation<D>& sim, const std::vector<TakeoffEvent<D>>& events);
+    double surfaceHeight() const { return surface_; }
+    // Grains whose bottom is above the surface now (airborne or rolling on top).
+    std::size_t airborne(const Simulation<D>& sim) const;
+
+private:
+    double surface_;
+    std::vector<bool> entrained_;
+    std::vector<TakeoffEvent<D>> events_;
+};
+
+template <int D> class WindDrag
+{
+public:
+    // columnWidth [m] of the exposure height map; exposureInterval in DEM steps.
+    WindDrag(const LogLawWind& wind, const FluidProperties& fluid, double columnWidth,
+             int exposureInterval, const Box<D>& box);
+
+    // Adds the drag to the exposed grains (called once per step as a Simulation force hook).
+    void apply(Simulation<D>& sim, const std::vector<bool>* entrained);
+
+    void setWind(const LogLawWind& wind) { wind_ = wind; }
+    const LogLawWind& wind() const { return wind_; }
+    const std::vector<double>& exposedFraction() const { return exposed_; }
+    // Total drag force [N] of the last step (for momentum checks).
+    const Vec<D>& totalForce() const { return total_; }
+
+private:
+    LogLawWind wind_;
+    FluidProperties fluid_;
+    ExposureMap<D> map_;
+    int interval_;
+    long lastUpdate_ = -1;
+    std::vector<double> exposed_;
+    std::vector<double> relaxation_; // [s] per grain
+    Vec<D> total_ = Vec<D>::Zero();
+};
+
+} // namespace dem
