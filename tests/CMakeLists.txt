@@ -3,4 +3,5 @@
 add_subdirectory(dem)
 if(ENTRAIN_WITH_OPENFOAM)
   add_subdirectory(foam)
+  add_subdirectory(utilities)
 endif()

@@ -1,0 +1,36 @@
+// Writers of one run's results (DESIGN §9): postProcessing/entrainment/takeoff.csv, one row per
+// entrained grain, and summary.json. Both are written to a temporary name and renamed.
+#pragma once
+
+#include "Entrainment.H"
+
+#include <string>
+
+namespace entrain
+{
+
+struct RunFigures
+{
+    double uStar = 0.0;         // [m/s]
+    double simulatedTime = 0.0; // [s] of the run (from the wind's start)
+    double wallTime = 0.0;      // [s]
+    std::size_t bondsBroken = 0;
+    long grains = 0;
+    long crustGrains = 0;
+    long bonds = 0;
+    double timeStep = 0.0;       // [s] DEM
+    double stiffnessScale = 1.0; // [-]
+    double surfaceHeight = 0.0;  // [m]
+    double zeroPlane = 0.0;      // [m]
+    int dimension = 2;
+    bool stoppedEarly = false; // -stopAfter reached before endTime
+};
+
+template <int D>
+void writeTakeoffCsv(const std::string& path, const std::vector<dem::TakeoffEvent<D>>& events);
+
+template <int D>
+void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEvent<D>>& events,
+                     const RunFigures& f);
+
+} // namespace entrain

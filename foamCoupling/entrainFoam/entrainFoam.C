@@ -1,0 +1,219 @@
+// entrainFoam: wind entrainment from a sand bed or a soil crust (DESIGN §1). Loads the case's sand
+// bed (constant/bed.dat, made by createBed), installs the crust of constant/demProperties, starts
+// the wind at full u* at t = 0 and records every grain that takes off within the observation
+// window (system/controlDict endTime), writing postProcessing/entrainment/takeoff.csv and
+// summary.json (DESIGN §9).
+//
+// usage: entrainFoam [-case DIR] [-stopAfter N]
+//   -stopAfter N   stop at the N-th take-off (the threshold search needs only the first)
+//
+// coupling/mode prescribed is the paper's log-law wind; oneWay and twoWay (an OpenFOAM flow) are
+// recognised but not implemented yet, and stop with a message.
+
+#include "BedSetup.H"
+#include "DemDictionary.H"
+#include "Entrainment.H"
+#include "EntrainmentOutput.H"
+
+#include "IOdictionary.H"
+#include "OSspecific.H"
+#include "Time.H"
+#include "argList.H"
+#include "sigFpe.H"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace
+{
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start)
+{
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string format(double value, int precision = 4)
+{
+    std::ostringstream os;
+    os.precision(precision);
+    os << value;
+    return os.str();
+}
+
+// Exposure is recomputed every this many DEM steps: a grain moves less than 1e-3 d in that time
+// at the speeds of entrainment (1 m/s x 10 x 3e-7 s), far below the height map's d/10 columns.
+constexpr int exposureInterval = 10;
+
+template <int D>
+void run(const entrain::CaseSettings& s, const std::string& caseDir, double endTime,
+         long stopAfter)
+{
+    using Foam::endl;
+    using Foam::Info;
+    const std::string bedPath = caseDir + "/constant/bed.dat";
+    if (!Foam::isFile(bedPath))
+    {
+        throw dem::BedFileError(bedPath, "does not exist: run createBed first (the case's "
+                                         "Allrun does)");
+    }
+    dem::Simulation<D> sim = entrain::loadSandBed<D>(bedPath, s);
+    const dem::BedSummary bed = entrain::installCaseCrust(sim, s);
+    Info << "Bed: " << bed.grains << " grains, surface " << format(bed.surfaceHeight).c_str()
+         << " m, zero plane " << format(bed.zeroPlane).c_str() << " m";
+    if (bed.bonds > 0)
+    {
+        Info << "; crust CT = " << s.crust.thickness << " D, CS = " << s.crust.strength << " G: "
+             << bed.crustGrains << " grains, " << bed.bonds << " bonds, r_b = "
+             << format(bed.bondRadius).c_str() << " m";
+    }
+    Info << endl;
+
+    const dem::LogLawWind wind{s.wind.uStar, s.wind.kappa, s.roughnessLength(), bed.zeroPlane};
+    const dem::FluidProperties fluid{s.fluid.density, s.fluid.kinematicViscosity};
+    dem::WindDrag<D> drag(wind, fluid, 0.1 * s.smallestDiameter(), exposureInterval, sim.box());
+    dem::EntrainmentMonitor<D> monitor(bed.surfaceHeight);
+    sim.addForceHook([&](dem::Simulation<D>& sm) { drag.apply(sm, &monitor.entrained()); });
+
+    const double limit = sim.criticalTimeStep();
+    sim.setTimeStep(s.numerics.timeStepFactor * limit);
+    sim.setTime(0.0, 0); // the wind starts at t = 0
+    Info << "Wind: log law, u* = " << wind.uStar << " m/s, z0 = " << format(wind.roughness).c_str()
+         << " m; DEM step " << format(sim.timeStep()).c_str() << " s (" << s.numerics.timeStepFactor
+         << " of the stable limit " << format(limit).c_str() << " s, stiffness scale "
+         << s.numerics.stiffnessScale << "); window " << endTime << " s" << endl;
+
+    const Clock::time_point start = Clock::now();
+    Clock::time_point lastReport = start;
+    const long totalSteps = static_cast<long>(std::ceil(endTime / sim.timeStep() - 1e-9));
+    bool stoppedEarly = false;
+    for (long step = 0; step < totalSteps; ++step)
+    {
+        sim.step();
+        if (monitor.check(sim) > 0 && stopAfter > 0 &&
+            static_cast<long>(monitor.events().size()) >= stopAfter)
+        {
+            stoppedEarly = step + 1 < totalSteps;
+            break;
+        }
+        if ((step & 1023) == 0 && Clock::now() - lastReport > std::chrono::seconds(10))
+        {
+            lastReport = Clock::now();
+            const double wall = secondsSince(start);
+            const double done = sim.time() / endTime;
+            Info << "t = " << format(sim.time()).c_str() << " s (" << format(100 * done, 3).c_str()
+                 << " %), ETA " << format(wall / done * (1 - done), 3).c_str()
+                 << " s, airborne " << monitor.airborne(sim) << ", entrained "
+                 << monitor.events().size() << ", bonds broken " << sim.bondsBroken() << ", "
+                 << format(sim.steps() / wall, 3).c_str() << " steps/s" << endl;
+        }
+    }
+
+    entrain::RunFigures f;
+    f.uStar = wind.uStar;
+    f.simulatedTime = sim.time();
+    f.wallTime = secondsSince(start);
+    f.bondsBroken = sim.bondsBroken();
+    f.grains = bed.grains;
+    f.crustGrains = bed.crustGrains;
+    f.bonds = bed.bonds;
+    f.timeStep = sim.timeStep();
+    f.stiffnessScale = s.numerics.stiffnessScale;
+    f.surfaceHeight = bed.surfaceHeight;
+    f.zeroPlane = bed.zeroPlane;
+    f.dimension = D;
+    f.stoppedEarly = stoppedEarly;
+    const std::string out = caseDir + "/postProcessing/entrainment";
+    Foam::mkDir(out);
+    entrain::writeTakeoffCsv<D>(out + "/takeoff.csv", monitor.events());
+    entrain::writeRunSummary<D>(out + "/summary.json", monitor.events(), f);
+    Info << "Entrained " << monitor.events().size() << " grains in " << format(sim.time()).c_str()
+         << " s";
+    if (!monitor.events().empty())
+    {
+        Info << ", response time " << format(monitor.events().front().time).c_str() << " s";
+    }
+    Info << ", bonds broken " << sim.bondsBroken() << "; wall time "
+         << format(f.wallTime, 3).c_str() << " s (" << format(sim.steps() / f.wallTime, 3).c_str()
+         << " steps/s, " << format(sim.steps() * double(bed.grains) / f.wallTime, 3).c_str()
+         << " particle-steps/s)" << endl
+         << "Wrote " << out.c_str() << "/takeoff.csv and summary.json" << endl;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    using namespace Foam;
+
+    argList::addNote("Wind entrainment from a sand bed or soil crust (DEM; prescribed log-law "
+                     "wind). Writes postProcessing/entrainment/{takeoff.csv,summary.json}");
+    argList::noParallel();
+    argList::noFunctionObjects();
+    argList::addOption("stopAfter", "N", "stop at the N-th take-off (0: run to endTime)");
+    argList args(argc, argv);
+    if (!args.checkRootCase())
+    {
+        FatalError.exit();
+    }
+    const sigFpe::ignore noTrapping; // libdem checks its numbers itself (NumericalError)
+
+    Time runTime(Time::controlDictName, args);
+    const IOdictionary demProperties(IOobject("demProperties", runTime.constant(), runTime,
+                                              IOobject::MUST_READ, IOobject::NO_WRITE, false));
+    const entrain::CaseSettings settings = entrain::readCaseSettings(demProperties);
+    const long stopAfter = args.getOrDefault<label>("stopAfter", 0);
+    if (stopAfter < 0)
+    {
+        FatalErrorInFunction << "-stopAfter must be >= 0, got " << stopAfter << exit(FatalError);
+    }
+    if (settings.coupling != entrain::CouplingMode::prescribed)
+    {
+        FatalIOErrorInFunction(demProperties.subDict("coupling"))
+            << "coupling/mode " << entrain::name(settings.coupling)
+            << " is not implemented yet; the implemented mode is prescribed (the log-law wind)"
+            << exit(FatalIOError);
+    }
+    const double endTime = runTime.endTime().value();
+    if (!(endTime > 0.0))
+    {
+        FatalErrorInFunction << "endTime in system/controlDict must be > 0 (the observation "
+                             << "window), got " << endTime << exit(FatalError);
+    }
+    const std::string caseDir = runTime.path();
+    try
+    {
+        if (settings.dimension == 2)
+        {
+            run<2>(settings, caseDir, endTime, stopAfter);
+        }
+        else
+        {
+            run<3>(settings, caseDir, endTime, stopAfter);
+        }
+    }
+    catch (const dem::InputError& error)
+    {
+        entrain::raiseInputError(demProperties, error);
+    }
+    catch (const dem::BedFileError& error)
+    {
+        FatalErrorInFunction << error.what() << exit(FatalError);
+    }
+    catch (const dem::NumericalError& error)
+    {
+        FatalErrorInFunction << "The run became unstable: " << error.what() << nl
+                             << "    A smaller numerics/timeStepFactor in "
+                             << static_cast<const dictionary&>(demProperties).name().c_str()
+                             << " gives a stable run" << exit(FatalError);
+    }
+    catch (const std::exception& error)
+    {
+        FatalErrorInFunction << "entrainFoam failed: " << error.what() << exit(FatalError);
+    }
+    Info << "End" << endl;
+    return 0;
+}
