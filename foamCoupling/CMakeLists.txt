@@ -10,14 +10,27 @@ add_executable(foamReadDict tools/foamReadDict.C)
 target_link_libraries(foamReadDict PRIVATE OpenFOAM::OpenFOAM)
 target_compile_options(foamReadDict PRIVATE ${ENTRAIN_CXX_WARNINGS})
 
-# --- coupling library (to come) ---------------------------------------------------------------
-# demProperties -> dem::Config, fluid<->particle exchange (interpolation of U at the grains,
-# the semi-implicit drag source), linking libdem and OpenFOAM::finiteVolume / OpenFOAM::fvOptions.
-# add_library(foamCoupling ...)
+# --- coupling library --------------------------------------------------------------------------
+# CaseSettings (plain structs), DemDictionary (constant/demProperties -> CaseSettings, strictly) and
+# BedSetup (settings -> sand bed, crust, bedSummary.json), shared by createBed and entrainFoam.
+# To come: fluid<->particle exchange (interpolation of U at the grains, the semi-implicit drag
+# source), with OpenFOAM::finiteVolume / OpenFOAM::fvOptions.
+add_library(foamCoupling CaseSettings.C DemDictionary.C BedSetup.C)
+target_include_directories(foamCoupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(foamCoupling PUBLIC dem OpenFOAM::OpenFOAM)
+target_compile_options(foamCoupling PRIVATE ${ENTRAIN_CXX_WARNINGS})
+set_target_properties(foamCoupling PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# --- entrainFoam (to come) --------------------------------------------------------------------
-# Our own incompressible PIMPLE solver (DESIGN §5): OpenFOAM::finiteVolume, OpenFOAM::turbulence,
-# OpenFOAM::fvOptions, OpenFOAM::sampling and the foamCoupling library above.
-# add_executable(entrainFoam solver/entrainFoam.C)
-# target_link_libraries(entrainFoam PRIVATE foamCoupling OpenFOAM::turbulence ...)
-# target_compile_options(entrainFoam PRIVATE ${ENTRAIN_CXX_WARNINGS})
+# --- createBed ------------------------------------------------------------------------------------
+# Makes (or re-uses) constant/bed.dat, installs the crust, writes constant/bedSummary.json.
+add_executable(createBed createBed/createBed.C)
+target_link_libraries(createBed PRIVATE foamCoupling)
+target_compile_options(createBed PRIVATE ${ENTRAIN_CXX_WARNINGS})
+
+# --- entrainFoam --------------------------------------------------------------------------------
+# The solver: prescribed log-law wind now; the coupled modes (our own incompressible PIMPLE
+# solver, DESIGN §5) will add OpenFOAM::finiteVolume, OpenFOAM::turbulence, OpenFOAM::fvOptions.
+add_executable(entrainFoam entrainFoam/entrainFoam.C entrainFoam/EntrainmentOutput.C)
+target_include_directories(entrainFoam PRIVATE entrainFoam)
+target_link_libraries(entrainFoam PRIVATE foamCoupling)
+target_compile_options(entrainFoam PRIVATE ${ENTRAIN_CXX_WARNINGS})

@@ -1,5 +1,6 @@
-# Tests of the OpenFOAM tool chain (label "foam"): foamReadDict built by CMake against Debian's
-# OpenFOAM v1912 reads a dictionary, and reports a missing key or file with a FatalIOError.
+# Tests of the OpenFOAM side (label "foam"): foamReadDict built by CMake against Debian's
+# OpenFOAM v1912 reads a dictionary, and reports a missing key or file with a FatalIOError;
+# createBed makes, re-uses and refuses beds and rejects bad demProperties (below).
 # Added by tests/CMakeLists.txt only when ENTRAIN_WITH_OPENFOAM is ON.
 
 set(_readDictTests values missingKey missingFile)
@@ -12,4 +13,23 @@ foreach(_check IN LISTS _readDictTests)
     LABELS foam
     ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}"
     TIMEOUT 60)
+endforeach()
+
+# createBed on tiny cases made from cases/sandBed (tests/foam/testCreateBed): a bed is created,
+# summarised and re-used; a bed.dat of another diameter is refused; every kind of bad input of
+# demProperties stops with exit status 1 and a message naming the file and the key.
+set(_createBedTests
+    createAndReuse create3D otherDiameter
+    missingKey missingSubDictionary misspeltKey misspeltSubDictionary misspeltModel misspeltMode
+    misspeltDragModel wrongType wrongTypeInteger wrongTypeSubDictionary negativeStiffness
+    zeroTangentialStiffness dampingRatioOne negativeFriction notANumber infinity overflow
+    zeroDiameter negativeDensity strengthRange badDimension)
+foreach(_check IN LISTS _createBedTests)
+  add_test(NAME foam.createBed.${_check}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCreateBed $<TARGET_FILE:createBed>
+                   ${PROJECT_SOURCE_DIR}/cases/sandBed ${_check})
+  set_tests_properties(foam.createBed.${_check} PROPERTIES
+    LABELS foam
+    ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}"
+    TIMEOUT 300)
 endforeach()

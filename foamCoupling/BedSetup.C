@@ -1,0 +1,224 @@
+// Settings -> bed: creation, the bed file's fit to the case, crust installation and the summary.
+#include "BedSetup.H"
+
+#include "Bed.H"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+namespace entrain
+{
+
+namespace
+{
+
+bool same(double a, double b)
+{
+    return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b));
+}
+
+// JSON has no NaN or infinity: those are written as null.
+std::string json(double value)
+{
+    if (!std::isfinite(value))
+    {
+        return "null";
+    }
+    std::ostringstream os;
+    os << std::setprecision(10) << value;
+    return os.str();
+}
+
+} // namespace
+
+template <int D> dem::EngineSettings<D> engineSettings(const CaseSettings& s)
+{
+    dem::EngineSettings<D> e;
+    e.stiffnessScale = s.numerics.stiffnessScale;
+    e.skin = s.skinLength();
+    return e;
+}
+
+dem::BedFileInfo bedFileInfo(const CaseSettings& s)
+{
+    dem::BedFileInfo info;
+    info.dimension = s.dimension;
+    info.nominalDiameter = s.particles.diameter;
+    info.density = s.particles.density;
+    info.seed = s.bed.seed;
+    return info;
+}
+
+std::string bedMismatch(const dem::BedFileInfo& file, const CaseSettings& s)
+{
+    std::ostringstream why;
+    if (file.dimension != s.dimension)
+    {
+        why << "it holds a " << file.dimension << "D bed and the case has dimension "
+            << s.dimension;
+    }
+    else if (!same(file.nominalDiameter, s.particles.diameter))
+    {
+        why << "it was made with particles/diameter " << file.nominalDiameter
+            << " m and the case has " << s.particles.diameter << " m";
+    }
+    else if (!same(file.density, s.particles.density))
+    {
+        why << "it was made with particles/density " << file.density << " kg/m^3 and the case has "
+            << s.particles.density << " kg/m^3";
+    }
+    else if (file.seed != s.bed.seed)
+    {
+        why << "it was made with bed/seed " << file.seed << " and the case has " << s.bed.seed;
+    }
+    else if (file.bonds != 0)
+    {
+        why << "it holds " << file.bonds
+            << " bonds, but a case's bed file holds the sand bed only (the crust is installed "
+               "when the bed is loaded)";
+    }
+    return why.str();
+}
+
+template <int D>
+dem::Simulation<D> createSandBed(const CaseSettings& s, const dem::ProgressFn& progress)
+{
+    dem::BedBuilder<D> builder(s.particles, s.bed, s.contact, s.numerics.stiffnessScale);
+    return builder.create(progress);
+}
+
+template <int D>
+void saveSandBed(const std::string& path, dem::Simulation<D>& sim, const CaseSettings& s)
+{
+    sim.refreshNeighbours();
+    dem::writeBed(path, sim, bedFileInfo(s));
+}
+
+template <int D> dem::Simulation<D> loadSandBed(const std::string& path, const CaseSettings& s)
+{
+    const std::string rebuild = "; run createBed -rebuild to make the bed of this case";
+    const std::string why = bedMismatch(dem::readBedInfo(path), s);
+    if (!why.empty())
+    {
+        throw dem::BedFileError(path, "was made for another case: " + why + rebuild);
+    }
+    dem::Simulation<D> sim = dem::readBed<D>(path, s.contact, engineSettings<D>(s));
+
+    // The box is not in the header; it follows from bed/length, bed/height (and bed/width).
+    const dem::Box<D> expected =
+        dem::BedBuilder<D>(s.particles, s.bed, s.contact, s.numerics.stiffnessScale).box();
+    const char* keys[3] = {"bed/length", "bed/height", "bed/width"};
+    for (int a = 0; a < D; ++a)
+    {
+        if (!same(sim.box().length[a], expected.length[a]))
+        {
+            std::ostringstream why;
+            why << "was made for another case: its box is "
+                << sim.box().length[a] / s.particles.diameter << " d along "
+                << "xyz"[a] << " and the case's " << keys[a] << " is "
+                << expected.length[a] / s.particles.diameter << " d" << rebuild;
+            throw dem::BedFileError(path, why.str());
+        }
+    }
+    return sim;
+}
+
+template <int D> dem::BedSummary installCaseCrust(dem::Simulation<D>& sim, const CaseSettings& s)
+{
+    const double d = s.particles.diameter;
+    const dem::BedSummary sand = dem::summarise(sim, d, s.wind.zeroPlaneDepth);
+    const double g = -engineSettings<D>(s).gravity[dem::verticalAxis];
+    const double bondRadius =
+        dem::installCrust(sim, s.crust, s.particles, sand.surfaceHeight, s.crustSeed, g);
+    dem::BedSummary crusted = dem::summarise(sim, d, s.wind.zeroPlaneDepth);
+    crusted.bondRadius = crusted.bonds > 0 ? bondRadius : 0.0;
+    return crusted;
+}
+
+template <int D>
+void writeBedSummary(const std::string& path, const dem::BedSummary& summary, const CaseSettings& s,
+                     const dem::Simulation<D>& sim)
+{
+    const double d = s.particles.diameter;
+    const double width = D == 3 ? sim.box().length[dem::spanwiseAxis] : d;
+    std::ostringstream os;
+    // clang-format off
+    os << "{\n"
+       << "  \"dimension\": " << D << ",\n"
+       << "  \"diameter\": " << json(d) << ",\n"
+       << "  \"density\": " << json(s.particles.density) << ",\n"
+       << "  \"grains\": " << summary.grains << ",\n"
+       << "  \"porosity\": " << json(summary.porosity) << ",\n"
+       << "  \"coordination\": " << json(summary.coordination) << ",\n"
+       << "  \"surfaceGrains\": " << summary.surfaceGrains << ",\n"
+       << "  \"surfaceHeight\": " << json(summary.surfaceHeight) << ",\n"
+       << "  \"zeroPlane\": " << json(summary.zeroPlane) << ",\n"
+       << "  \"length\": " << json(sim.box().length[0]) << ",\n"
+       << "  \"height\": " << json(sim.box().length[dem::verticalAxis]) << ",\n"
+       << "  \"width\": " << json(width) << ",\n"
+       << "  \"maxSpeed\": " << json(summary.maxSpeed) << ",\n"
+       << "  \"settleTime\": " << json(sim.time()) << ",\n"
+       << "  \"creationTime\": " << json(summary.creationTime) << ",\n"
+       << "  \"crustThickness\": " << json(s.crust.thickness) << ",\n"
+       << "  \"crustDepth\": " << json(s.crust.thickness * d) << ",\n"
+       << "  \"crustStrength\": " << json(s.crust.strength) << ",\n"
+       << "  \"crustGrains\": " << summary.crustGrains << ",\n"
+       << "  \"bonds\": " << summary.bonds << ",\n"
+       << "  \"bondRadius\": " << json(summary.bondRadius) << ",\n"
+       << "  \"bondRadiusRatio\": " << json(summary.bondRadius / (0.5 * d)) << "\n"
+       << "}\n";
+    // clang-format on
+    const std::string temporary = path + ".writing";
+    {
+        std::ofstream out(temporary, std::ios::trunc);
+        out << os.str();
+        if (!out)
+        {
+            throw dem::BedFileError(temporary, "could not be written");
+        }
+    }
+    if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    {
+        throw dem::BedFileError(path, "could not be renamed from " + temporary);
+    }
+}
+
+double previousCreationTime(const std::string& path)
+{
+    std::ifstream in(path);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::string key = "\"creationTime\":";
+    const auto at = text.find(key);
+    if (at == std::string::npos)
+    {
+        return std::numeric_limits<double>::quiet_NaN();
+    }
+    const char* start = text.c_str() + at + key.size();
+    char* end = nullptr;
+    const double value = std::strtod(start, &end);
+    return end != start && std::isfinite(value) && value >= 0.0
+               ? value
+               : std::numeric_limits<double>::quiet_NaN();
+}
+
+template dem::EngineSettings<2> engineSettings<2>(const CaseSettings&);
+template dem::EngineSettings<3> engineSettings<3>(const CaseSettings&);
+template dem::Simulation<2> createSandBed<2>(const CaseSettings&, const dem::ProgressFn&);
+template dem::Simulation<3> createSandBed<3>(const CaseSettings&, const dem::ProgressFn&);
+template void saveSandBed<2>(const std::string&, dem::Simulation<2>&, const CaseSettings&);
+template void saveSandBed<3>(const std::string&, dem::Simulation<3>&, const CaseSettings&);
+template dem::Simulation<2> loadSandBed<2>(const std::string&, const CaseSettings&);
+template dem::Simulation<3> loadSandBed<3>(const std::string&, const CaseSettings&);
+template dem::BedSummary installCaseCrust<2>(dem::Simulation<2>&, const CaseSettings&);
+template dem::BedSummary installCaseCrust<3>(dem::Simulation<3>&, const CaseSettings&);
+template void writeBedSummary<2>(const std::string&, const dem::BedSummary&, const CaseSettings&,
+                                 const dem::Simulation<2>&);
+template void writeBedSummary<3>(const std::string&, const dem::BedSummary&, const CaseSettings&,
+                                 const dem::Simulation<3>&);
+
+} // namespace entrain

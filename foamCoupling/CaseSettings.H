@@ -1,0 +1,98 @@
+// Everything a case's constant/demProperties says, as plain structs: libdem's parameter structs for
+// the grains, contacts, crust and bed, and the settings of the coupling layer (fluid, wind,
+// coupling mode, numerics). Free of OpenFOAM types, so that application code and libdem-only
+// helpers (BedSetup.H) can use it; DemDictionary.H fills it from the dictionary.
+//
+// Usage (constant/demProperties; every key is required, the reference case cases/sandBed lists
+// them all; lengths in grain diameters d where marked [d]):
+//   key                      meaning                                            unit
+//   dimension                2 (monolayer of spheres in x-y) or 3               -
+//   particles { ... }        dem::GrainParameters (Bed.H)
+//   contact { model linearSpringDashpot; ... }  dem::ContactParameters (ContactLaw.H)
+//   crust { ...; seed }      dem::CrustParameters (Bed.H, ParallelBond.H); normalStrength and
+//                            shearStrength are (min max) or one number (min = max)
+//   bed { ... }              dem::BedParameters (Bed.H)
+//   fluid { density; kinematicViscosity; }                                      kg/m^3, m^2/s
+//   wind { uStar; kappa; roughness; zeroPlaneDepth; dragModel schillerNaumann; }
+//                            m/s, -, [d], [d]
+//   coupling { mode prescribed|oneWay|twoWay; }
+//   numerics { stiffnessScale; timeStepFactor; skin; }                          -, -, [d]
+#pragma once
+
+#include "Bed.H"
+#include "ContactLaw.H"
+
+#include <cstdint>
+
+namespace entrain
+{
+
+struct FluidSettings
+{
+    double density = 1.225;             // [kg/m^3] rho_f, Table 1 of the paper
+    double kinematicViscosity = 1.5e-5; // [m^2/s] nu, Table 1 (its unit there is a typo)
+};
+
+enum class DragModel
+{
+    schillerNaumann // f = 1 + 0.15 Re^0.687 above Re = 1 (paper eq. 3-4)
+};
+
+struct WindSettings
+{
+    double uStar = 0.1;            // [m/s] friction velocity u*
+    double kappa = 0.4;            // [-] von Karman constant
+    double roughness = 1.0 / 30.0; // [d] z0 = d/30
+    double zeroPlaneDepth = 0.5;   // [d] p: y0 = surface height - p d (dem::summarise)
+    DragModel dragModel = DragModel::schillerNaumann;
+};
+
+// How the wind reaches the grains (DESIGN §5).
+enum class CouplingMode
+{
+    prescribed, // analytic log-law, no fluid
+    oneWay,     // OpenFOAM flow drives the grains, no feedback
+    twoWay      // and the grains' drag returns to the fluid
+};
+
+struct NumericsSettings
+{
+    double stiffnessScale = 1.0; // [-] kn and ks multiplied by this (a speed knob)
+    double timeStepFactor = 0.2; // [-] DEM time step as a fraction of the stable limit
+    double skin = 0.1;           // [d] Verlet skin, in smallest grain diameters
+};
+
+struct CaseSettings
+{
+    int dimension = 2; // 2 or 3
+    dem::GrainParameters particles;
+    dem::ContactParameters contact;
+    dem::CrustParameters crust;
+    std::uint64_t crustSeed = 1; // crust/seed: draws of the bond strengths
+    dem::BedParameters bed;
+    FluidSettings fluid;
+    WindSettings wind;
+    CouplingMode coupling = CouplingMode::prescribed;
+    NumericsSettings numerics;
+
+    // [m] the smallest diameter of the spread, d (1 - spread/2)
+    double smallestDiameter() const
+    {
+        return particles.diameter * (1.0 - 0.5 * particles.diameterSpread);
+    }
+    // [m] the Verlet skin of the engine: numerics/skin times the smallest diameter
+    double skinLength() const { return numerics.skin * smallestDiameter(); }
+    // [m] z0 of the log-law
+    double roughnessLength() const { return wind.roughness * particles.diameter; }
+    // true when the case has a crust (CT > 0 and CS > 0, paper eq. 5-6)
+    bool hasCrust() const { return crust.thickness > 0.0 && crust.strength > 0.0; }
+};
+
+// Every value of the enums, and their dictionary spelling (as written in demProperties).
+constexpr CouplingMode couplingModes[] = {CouplingMode::prescribed, CouplingMode::oneWay,
+                                          CouplingMode::twoWay};
+constexpr DragModel dragModels[] = {DragModel::schillerNaumann};
+const char* name(CouplingMode mode);
+const char* name(DragModel model);
+
+} // namespace entrain

@@ -1,0 +1,600 @@
+// Strict reading of constant/demProperties. A Section wraps one (sub-)dictionary with the keys it
+// may hold; its typed getters inspect the entry's tokens themselves (rather than dict.get<T>) so
+// that every message can say `sub-dictionary/key`, the file, and what would have been accepted.
+#include "DemDictionary.H"
+
+#include "OStringStream.H"
+#include "Switch.H"
+#include "error.H"
+#include "token.H"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <initializer_list>
+#include <sstream>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
+
+namespace entrain
+{
+
+namespace
+{
+
+using Keys = std::vector<std::string>;
+
+// The keys of each sub-dictionary, in the order of the reference case.
+const Keys particlesKeys{"diameter", "diameterSpread", "density"};
+const Keys contactKeys{"model",
+                       "normalStiffness",
+                       "tangentialStiffness",
+                       "normalDampingRatio",
+                       "tangentialDampingRatio",
+                       "friction"};
+const Keys crustKeys{"thickness",      "strength",       "bondGap",       "youngsModulus",
+                     "stiffnessRatio", "normalStrength", "shearStrength", "seed"};
+const Keys bedKeys{"grains",
+                   "length",
+                   "height",
+                   "width",
+                   "cutHeight",
+                   "cycles",
+                   "calmSpeed",
+                   "settleStiffnessScale",
+                   "timeStepFactor",
+                   "maxSettleTime",
+                   "checkTime",
+                   "quench",
+                   "seed"};
+const Keys fluidKeys{"density", "kinematicViscosity"};
+const Keys windKeys{"uStar", "kappa", "roughness", "zeroPlaneDepth", "dragModel"};
+const Keys couplingKeys{"mode"};
+const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin"};
+const Keys topKeys{"dimension", "particles", "contact",  "crust",   "bed",
+                   "fluid",     "wind",      "coupling", "numerics"};
+// Keys that OpenFOAM itself may leave in a dictionary read from a file.
+const Keys ignoredTopKeys{"FoamFile"};
+
+const char* const contactModels[] = {"linearSpringDashpot"};
+
+std::string join(const Keys& words, const std::string& separator = " ")
+{
+    std::string s;
+    for (const auto& w : words)
+    {
+        s += (s.empty() ? "" : separator) + w;
+    }
+    return s;
+}
+
+// Levenshtein distance, case-insensitive: a misspelt key is usually one or two edits away.
+std::size_t editDistance(const std::string& a, const std::string& b)
+{
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j)
+    {
+        row[j] = j;
+    }
+    for (std::size_t i = 1; i <= a.size(); ++i)
+    {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j)
+        {
+            const std::size_t above = row[j];
+            const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                              std::tolower(static_cast<unsigned char>(b[j - 1]));
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+// " (did you mean 'x'?)" for the closest candidate, or "" when nothing is close.
+std::string suggestion(const std::string& given, const Keys& candidates)
+{
+    std::string best;
+    std::size_t bestDistance = std::max<std::size_t>(2, given.size() / 3) + 1;
+    for (const auto& c : candidates)
+    {
+        const std::size_t d = editDistance(given, c);
+        if (d < bestDistance)
+        {
+            best = c;
+            bestDistance = d;
+        }
+    }
+    return best.empty() ? std::string() : " (did you mean '" + best + "'?)";
+}
+
+// The entry's tokens as the user wrote them, for messages.
+std::string text(const Foam::tokenList& tokens)
+{
+    Foam::OStringStream os;
+    for (Foam::label k = 0; k < tokens.size(); ++k)
+    {
+        if (k > 0)
+        {
+            os << ' ';
+        }
+        os << tokens[k];
+    }
+    return os.str();
+}
+
+bool looksNonFinite(const std::string& s)
+{
+    std::string lower(s);
+    std::transform(lower.begin(), lower.end(), lower.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    return lower.find("nan") != std::string::npos || lower.find("inf") != std::string::npos;
+}
+
+std::string fileOf(const Foam::dictionary& dict)
+{
+    return dict.topDict().name();
+}
+
+// The text of an InputError without the key it starts with.
+std::string reason(const dem::InputError& error)
+{
+    const std::string what = error.what();
+    const std::string lead = error.key() + ": ";
+    return what.compare(0, lead.size(), lead) == 0 ? what.substr(lead.size()) : what;
+}
+
+// One (sub-)dictionary of demProperties and the keys it may hold. Constructing it checks that
+// every key it holds is known.
+class Section
+{
+public:
+    Section(const Foam::dictionary& dict, const Keys& keys, const Keys& ignored = {})
+        : dict_(dict), keys_(keys)
+    {
+        if (&dict.topDict() != &dict)
+        {
+            path_ = dict.dictName();
+        }
+        const Foam::wordList present = dict.toc();
+        for (const Foam::word& key : present)
+        {
+            const std::string k(key);
+            const bool known = std::find(keys.begin(), keys.end(), k) != keys.end() ||
+                               std::find(ignored.begin(), ignored.end(), k) != ignored.end();
+            if (!known)
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "Unknown entry " << qualified(k).c_str() << " in file "
+                    << fileOf(dict_).c_str() << suggestion(k, keys).c_str() << "." << Foam::nl
+                    << "    Allowed keys" << where().c_str() << ": " << join(keys).c_str()
+                    << Foam::exit(Foam::FatalIOError);
+            }
+        }
+    }
+
+    const std::string& path() const { return path_; }
+    std::string qualified(const std::string& key) const
+    {
+        return path_.empty() ? key : path_ + "/" + key;
+    }
+
+    // A finite number.
+    double number(const std::string& key) const
+    {
+        const Foam::tokenList& tokens = primitive(key, "a number");
+        if (tokens.size() != 1 || !tokens[0].isNumber())
+        {
+            wrongType(key, tokens, tokens.size() == 1 ? "a number" : "a single number");
+        }
+        const double value = tokens[0].number();
+        if (!std::isfinite(value))
+        {
+            wrongType(key, tokens, "a finite number");
+        }
+        return value;
+    }
+
+    // An integer in [lower, upper]; an integral number written as 1e4 is accepted too.
+    long integer(const std::string& key, long lower, long upper) const
+    {
+        const Foam::tokenList& tokens = primitive(key, "an integer");
+        if (tokens.size() != 1 || !tokens[0].isNumber())
+        {
+            wrongType(key, tokens, tokens.size() == 1 ? "an integer" : "a single integer");
+        }
+        const double value =
+            tokens[0].isLabel() ? static_cast<double>(tokens[0].labelToken()) : tokens[0].number();
+        if (!std::isfinite(value) || value != std::floor(value))
+        {
+            wrongType(key, tokens, "an integer");
+        }
+        if (value < static_cast<double>(lower) || value > static_cast<double>(upper))
+        {
+            std::ostringstream allowed;
+            allowed << "must be an integer in [" << lower << ", " << upper << "], got "
+                    << text(tokens);
+            fail(key, allowed.str());
+        }
+        return static_cast<long>(value);
+    }
+
+    // true/false (or on/off, yes/no).
+    bool flag(const std::string& key) const
+    {
+        const Foam::tokenList& tokens = primitive(key, "true or false");
+        if (tokens.size() == 1 && tokens[0].isWord())
+        {
+            const Foam::Switch sw(tokens[0].wordToken(), true);
+            if (sw.valid())
+            {
+                return bool(sw);
+            }
+        }
+        wrongType(key, tokens, "true or false (or on/off, yes/no)");
+    }
+
+    // One of the given names; returns its index.
+    std::size_t choice(const std::string& key, const Keys& names) const
+    {
+        const Foam::tokenList& tokens = primitive(key, "one of: " + join(names));
+        if (tokens.size() == 1 && tokens[0].isWord())
+        {
+            const std::string given(tokens[0].wordToken());
+            const auto it = std::find(names.begin(), names.end(), given);
+            if (it != names.end())
+            {
+                return static_cast<std::size_t>(it - names.begin());
+            }
+            FatalIOErrorInFunction(dict_)
+                << "Unknown " << qualified(key).c_str() << " '" << given.c_str() << "' in file "
+                << fileOf(dict_).c_str() << suggestion(given, names).c_str() << "." << Foam::nl
+                << "    Valid names: " << join(names).c_str() << Foam::exit(Foam::FatalIOError);
+        }
+        wrongType(key, tokens, "a name, one of: " + join(names));
+    }
+
+    // A strength range: (min max), N(min max), or one number meaning min = max.
+    std::pair<double, double> range(const std::string& key) const
+    {
+        const char* expected = "a range (min max) or a single number";
+        const Foam::tokenList& tokens = primitive(key, expected);
+        if (tokens.size() == 1 && tokens[0].isNumber())
+        {
+            const double value = number(key);
+            return {value, value};
+        }
+        Foam::label k = 0;
+        if (tokens.size() > 1 && tokens[0].isLabel())
+        {
+            ++k; // the size prefix of 2(min max)
+        }
+        const bool opens = k < tokens.size() && tokens[k].isPunctuation() &&
+                           tokens[k].pToken() == Foam::token::BEGIN_LIST;
+        const bool closes = tokens.size() > 0 && tokens.last().isPunctuation() &&
+                            tokens.last().pToken() == Foam::token::END_LIST;
+        std::vector<double> values;
+        bool numbers = opens && closes;
+        for (Foam::label n = k + 1; numbers && n + 1 < tokens.size(); ++n)
+        {
+            numbers = tokens[n].isNumber() && std::isfinite(tokens[n].number());
+            values.push_back(numbers ? tokens[n].number() : 0.0);
+        }
+        const bool sizeMatches = k == 0 || tokens[0].labelToken() == Foam::label(values.size());
+        if (!numbers || values.size() != 2 || !sizeMatches)
+        {
+            wrongType(key, tokens, expected);
+        }
+        return {values[0], values[1]};
+    }
+
+    // A sub-dictionary of this one, which should hold the given keys.
+    const Foam::dictionary& dict(const std::string& key, const Keys& subKeys) const
+    {
+        const Foam::entry* e = dict_.findEntry(Foam::word(key), Foam::keyType::LITERAL);
+        if (!e)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Missing sub-dictionary " << qualified(key).c_str() << " in file "
+                << fileOf(dict_).c_str() << "." << Foam::nl << "    Expected " << key.c_str()
+                << " { " << join(subKeys, "; ").c_str() << "; }" << Foam::exit(Foam::FatalIOError);
+        }
+        if (!e->isDict())
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry " << qualified(key).c_str() << " in file " << fileOf(dict_).c_str()
+                << " must be a sub-dictionary " << key.c_str() << " { ... }, got '"
+                << text(e->stream()).c_str() << "'" << Foam::exit(Foam::FatalIOError);
+        }
+        return e->dict();
+    }
+
+    // Runs libdem's (or our own) range checks, reporting an InputError for this file.
+    template <class Check> void check(Check&& checks) const
+    {
+        try
+        {
+            checks();
+        }
+        catch (const dem::InputError& error)
+        {
+            raiseInputError(dict_.topDict(), error);
+        }
+    }
+
+    [[noreturn]] void fail(const std::string& key, const std::string& message) const
+    {
+        FatalIOErrorInFunction(dict_)
+            << "Bad value of " << qualified(key).c_str() << " in file " << fileOf(dict_).c_str()
+            << ":" << Foam::nl << "    " << message.c_str() << Foam::exit(Foam::FatalIOError);
+        std::abort(); // not reached: exit(FatalIOError) ends the program
+    }
+
+private:
+    const Foam::dictionary& dict_;
+    const Keys& keys_;
+    std::string path_;
+
+    std::string where() const { return path_.empty() ? " at the top level" : " of " + path_; }
+
+    // The tokens of a key that must be present and not a sub-dictionary.
+    const Foam::tokenList& primitive(const std::string& key, const std::string& expected) const
+    {
+        const Foam::entry* e = dict_.findEntry(Foam::word(key), Foam::keyType::LITERAL);
+        if (!e)
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Missing entry " << qualified(key).c_str() << " in file "
+                << fileOf(dict_).c_str() << " (expected " << expected.c_str() << ")." << Foam::nl
+                << "    Keys" << where().c_str() << ": " << join(keys_).c_str()
+                << Foam::exit(Foam::FatalIOError);
+        }
+        if (e->isDict())
+        {
+            FatalIOErrorInFunction(dict_)
+                << "Entry " << qualified(key).c_str() << " in file " << fileOf(dict_).c_str()
+                << " must be " << expected.c_str() << ", got a sub-dictionary"
+                << Foam::exit(Foam::FatalIOError);
+        }
+        return e->stream();
+    }
+
+    [[noreturn]] void wrongType(const std::string& key, const Foam::tokenList& tokens,
+                                const std::string& expected) const
+    {
+        const std::string given = text(tokens);
+        const std::string what = looksNonFinite(given) ? "a finite number" : expected;
+        fail(key, "must be " + what + ", got '" + given + "'");
+    }
+};
+
+// Throws InputError unless 0 < value <= 1 (a fraction of a stable limit).
+void requireFraction(const std::string& key, double value)
+{
+    if (!(value > 0.0 && value <= 1.0))
+    {
+        std::ostringstream msg;
+        msg << "must lie in (0, 1], got " << value;
+        throw dem::InputError(key, msg.str());
+    }
+}
+
+constexpr long maxSeed = 1L << 53; // seeds above are not exact as dictionary numbers
+
+} // namespace
+
+void raiseInputError(const Foam::dictionary& demProperties, const dem::InputError& error)
+{
+    const Foam::dictionary& top = demProperties.topDict();
+    const std::string& key = error.key();
+    const auto slash = key.find('/');
+    const Foam::dictionary* where = &top;
+    if (slash != std::string::npos)
+    {
+        const Foam::dictionary* sub =
+            top.findDict(Foam::word(key.substr(0, slash)), Foam::keyType::LITERAL);
+        where = sub ? sub : where;
+    }
+    FatalIOErrorInFunction(*where)
+        << "Bad value of " << key.c_str() << " in file " << fileOf(top).c_str() << ":" << Foam::nl
+        << "    " << reason(error).c_str() << Foam::exit(Foam::FatalIOError);
+    std::abort(); // not reached
+}
+
+int readDimension(const Foam::dictionary& demProperties)
+{
+    const Section top(demProperties, topKeys, ignoredTopKeys);
+    return static_cast<int>(top.integer("dimension", 2, 3));
+}
+
+dem::GrainParameters readGrainParameters(const Foam::dictionary& particles)
+{
+    const Section s(particles, particlesKeys);
+    dem::GrainParameters g;
+    g.diameter = s.number("diameter");
+    g.diameterSpread = s.number("diameterSpread");
+    g.density = s.number("density");
+    s.check([&] { g.validate(s.path()); });
+    return g;
+}
+
+dem::ContactParameters readContactParameters(const Foam::dictionary& contact)
+{
+    const Section s(contact, contactKeys);
+    s.choice("model", Keys(std::begin(contactModels), std::end(contactModels)));
+    dem::ContactParameters c;
+    c.normalStiffness = s.number("normalStiffness");
+    c.tangentialStiffness = s.number("tangentialStiffness");
+    c.normalDampingRatio = s.number("normalDampingRatio");
+    c.tangentialDampingRatio = s.number("tangentialDampingRatio");
+    c.friction = s.number("friction");
+    s.check(
+        [&]
+        {
+            c.validate(s.path());
+            // libdem accepts ks = 0 (no tangential spring); in a case file it is a mistake.
+            dem::requirePositive(s.qualified("tangentialStiffness"), c.tangentialStiffness);
+        });
+    return c;
+}
+
+dem::CrustParameters readCrustParameters(const Foam::dictionary& crust, std::uint64_t& seed)
+{
+    const Section s(crust, crustKeys);
+    dem::CrustParameters c;
+    c.thickness = s.number("thickness");
+    c.strength = s.number("strength");
+    c.bondGap = s.number("bondGap");
+    c.bond.youngsModulus = s.number("youngsModulus");
+    c.bond.stiffnessRatio = s.number("stiffnessRatio");
+    std::tie(c.bond.normalStrengthMin, c.bond.normalStrengthMax) = s.range("normalStrength");
+    std::tie(c.bond.shearStrengthMin, c.bond.shearStrengthMax) = s.range("shearStrength");
+    seed = static_cast<std::uint64_t>(s.integer("seed", 0, maxSeed));
+    s.check(
+        [&]
+        {
+            for (const auto& [key, lower, upper] :
+                 {std::tuple("normalStrength", c.bond.normalStrengthMin, c.bond.normalStrengthMax),
+                  std::tuple("shearStrength", c.bond.shearStrengthMin, c.bond.shearStrengthMax)})
+            {
+                if (lower > upper)
+                {
+                    std::ostringstream msg;
+                    msg << "must be a range (min max) with min <= max, got (" << lower << " "
+                        << upper << ")";
+                    throw dem::InputError(s.qualified(key), msg.str());
+                }
+            }
+            c.validate(s.path());
+        });
+    return c;
+}
+
+dem::BedParameters readBedParameters(const Foam::dictionary& bed)
+{
+    const Section s(bed, bedKeys);
+    dem::BedParameters b;
+    b.grains = s.integer("grains", 1, 100000000);
+    b.length = s.number("length");
+    b.height = s.number("height");
+    b.width = s.number("width");
+    b.cutHeight = s.number("cutHeight");
+    b.cycles = static_cast<int>(s.integer("cycles", 1, 99));
+    b.calmSpeed = s.number("calmSpeed");
+    b.settleStiffnessScale = s.number("settleStiffnessScale");
+    b.timeStepFactor = s.number("timeStepFactor");
+    b.maxSettleTime = s.number("maxSettleTime");
+    b.checkTime = s.number("checkTime");
+    b.quench = s.flag("quench");
+    b.seed = static_cast<std::uint64_t>(s.integer("seed", 0, maxSeed));
+    s.check([&] { b.validate(s.path()); });
+    return b;
+}
+
+FluidSettings readFluidSettings(const Foam::dictionary& fluid)
+{
+    const Section s(fluid, fluidKeys);
+    FluidSettings f;
+    f.density = s.number("density");
+    f.kinematicViscosity = s.number("kinematicViscosity");
+    s.check(
+        [&]
+        {
+            dem::requirePositive(s.qualified("density"), f.density);
+            dem::requirePositive(s.qualified("kinematicViscosity"), f.kinematicViscosity);
+        });
+    return f;
+}
+
+WindSettings readWindSettings(const Foam::dictionary& wind)
+{
+    const Section s(wind, windKeys);
+    WindSettings w;
+    w.uStar = s.number("uStar");
+    w.kappa = s.number("kappa");
+    w.roughness = s.number("roughness");
+    w.zeroPlaneDepth = s.number("zeroPlaneDepth");
+    Keys models;
+    for (DragModel m : dragModels)
+    {
+        models.emplace_back(name(m));
+    }
+    w.dragModel = dragModels[s.choice("dragModel", models)];
+    s.check(
+        [&]
+        {
+            dem::requireInRange(s.qualified("uStar"), w.uStar, 0.0, HUGE_VAL);
+            dem::requirePositive(s.qualified("kappa"), w.kappa);
+            dem::requirePositive(s.qualified("roughness"), w.roughness);
+            dem::requireInRange(s.qualified("zeroPlaneDepth"), w.zeroPlaneDepth, 0.0, HUGE_VAL);
+        });
+    return w;
+}
+
+CouplingMode readCouplingMode(const Foam::dictionary& coupling)
+{
+    const Section s(coupling, couplingKeys);
+    Keys modes;
+    for (CouplingMode m : couplingModes)
+    {
+        modes.emplace_back(name(m));
+    }
+    return couplingModes[s.choice("mode", modes)];
+}
+
+NumericsSettings readNumericsSettings(const Foam::dictionary& numerics)
+{
+    const Section s(numerics, numericsKeys);
+    NumericsSettings n;
+    n.stiffnessScale = s.number("stiffnessScale");
+    n.timeStepFactor = s.number("timeStepFactor");
+    n.skin = s.number("skin");
+    s.check(
+        [&]
+        {
+            dem::requirePositive(s.qualified("stiffnessScale"), n.stiffnessScale);
+            requireFraction(s.qualified("timeStepFactor"), n.timeStepFactor);
+            dem::requirePositive(s.qualified("skin"), n.skin);
+        });
+    return n;
+}
+
+CaseSettings readCaseSettings(const Foam::dictionary& demProperties)
+{
+    const Section top(demProperties, topKeys, ignoredTopKeys);
+    CaseSettings c;
+    c.dimension = readDimension(demProperties);
+    c.particles = readGrainParameters(top.dict("particles", particlesKeys));
+    c.contact = readContactParameters(top.dict("contact", contactKeys));
+    c.crust = readCrustParameters(top.dict("crust", crustKeys), c.crustSeed);
+    c.bed = readBedParameters(top.dict("bed", bedKeys));
+    c.fluid = readFluidSettings(top.dict("fluid", fluidKeys));
+    c.wind = readWindSettings(top.dict("wind", windKeys));
+    c.coupling = readCouplingMode(top.dict("coupling", couplingKeys));
+    c.numerics = readNumericsSettings(top.dict("numerics", numericsKeys));
+
+    top.check(
+        [&]
+        {
+            // installCrust bonds the pairs of the neighbour list closer than bondGap d; a skin
+            // narrower than that gap would silently miss some of them.
+            const double gap = c.crust.bondGap * c.particles.diameter;
+            if (c.hasCrust() && c.skinLength() < gap)
+            {
+                std::ostringstream msg;
+                msg << "must be at least crust/bondGap d / d_min = " << gap / c.smallestDiameter()
+                    << " (the skin is in smallest diameters) so that every pair within the bond "
+                       "gap "
+                       "is found, got "
+                    << c.numerics.skin;
+                throw dem::InputError("numerics/skin", msg.str());
+            }
+        });
+    return c;
+}
+
+} // namespace entrain

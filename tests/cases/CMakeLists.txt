@@ -1,0 +1,4 @@
+# Case smoke tests: each case in a shortened form (label "case").
+add_test(NAME case.sandBed.smoke
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testSandBedSmoke ${CMAKE_SOURCE_DIR})
+set_tests_properties(case.sandBed.smoke PROPERTIES LABELS case TIMEOUT 600)
