@@ -77,10 +77,10 @@ template <int D> void BedBuilder<D>::place(Simulation<D>& sim, std::mt19937_64& 
         cells[a] = std::max(1, static_cast<int>(b.length[a] / dMax));
     }
     std::unordered_multimap<long, std::size_t> grid;
-    auto cellOf = [&](const Vec<D>& x, int a) {
-        return std::clamp(static_cast<int>(x[a] / b.length[a] * cells[a]), 0, cells[a] - 1);
-    };
-    auto key = [&](int cx, int cy, int cz) { return (static_cast<long>(cz) * cells[1] + cy) * cells[0] + cx; };
+    auto cellOf = [&](const Vec<D>& x, int a)
+    { return std::clamp(static_cast<int>(x[a] / b.length[a] * cells[a]), 0, cells[a] - 1); };
+    auto key = [&](int cx, int cy, int cz)
+    { return (static_cast<long>(cz) * cells[1] + cy) * cells[0] + cx; };
 
     const long maxTries = 1000;
     for (long n = 0; n < bed_.grains; ++n)
@@ -155,7 +155,8 @@ double BedBuilder<D>::settle(Simulation<D>& sim, int cycle, double fallTime,
     // (quenched, docs/bed.md).
     const double start = sim.time();
     auto lastReport = std::chrono::steady_clock::now();
-    auto report = [&](bool force) {
+    auto report = [&](bool force)
+    {
         const auto now = std::chrono::steady_clock::now();
         if (progress && (force || now - lastReport > std::chrono::seconds(5)))
         {
@@ -234,7 +235,7 @@ template <int D> Simulation<D> BedBuilder<D>::create(const ProgressFn& progress)
     while (sim.stiffnessScale() != stiffnessScale_)
     {
         const double ratio = stiffnessScale_ / sim.stiffnessScale();
-        const double next = ratio > 10.0   ? sim.stiffnessScale() * 10.0
+        const double next = ratio > 10.0  ? sim.stiffnessScale() * 10.0
                             : ratio < 0.1 ? sim.stiffnessScale() * 0.1
                                           : stiffnessScale_;
         sim.setStiffnessScale(next);
@@ -359,9 +360,9 @@ template BedSummary summarise(const Simulation<2>&, double, double);
 template BedSummary summarise(const Simulation<3>&, double, double);
 template std::vector<bool> surfaceGrains(const Simulation<2>&, double);
 template std::vector<bool> surfaceGrains(const Simulation<3>&, double);
-template double installCrust(Simulation<2>&, const CrustParameters&, const GrainParameters&,
-                             double, std::uint64_t, double);
-template double installCrust(Simulation<3>&, const CrustParameters&, const GrainParameters&,
-                             double, std::uint64_t, double);
+template double installCrust(Simulation<2>&, const CrustParameters&, const GrainParameters&, double,
+                             std::uint64_t, double);
+template double installCrust(Simulation<3>&, const CrustParameters&, const GrainParameters&, double,
+                             std::uint64_t, double);
 
 } // namespace dem

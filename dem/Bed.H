@@ -46,12 +46,12 @@ struct BedParameters
     double width = 8.0;      // [d] 3D only
     double cutHeight = 12.0; // [d] H0
     int cycles = 3;
-    double calmSpeed = 1e-4;           // [m/s]
+    double calmSpeed = 1e-4;            // [m/s]
     double settleStiffnessScale = 1e-3; // [-]
-    double timeStepFactor = 0.2;       // [-] of the stable limit while settling
-    double maxSettleTime = 2.0;        // [s] simulated; a cycle that is not calm by then fails
-    double checkTime = 2e-4;           // [s] simulated time between calm checks
-    bool quench = true;                // stop grains that roll alone on the floor
+    double timeStepFactor = 0.2;        // [-] of the stable limit while settling
+    double maxSettleTime = 2.0;         // [s] simulated; a cycle that is not calm by then fails
+    double checkTime = 2e-4;            // [s] simulated time between calm checks
+    bool quench = true;                 // stop grains that roll alone on the floor
     std::uint64_t seed = 1;
     void validate(const std::string& prefix = "bed") const;
 };
@@ -76,8 +76,8 @@ struct BedSummary
     long surfaceGrains = 0;
     long crustGrains = 0;
     long bonds = 0;
-    double bondRadius = 0.0; // [m]
-    double maxSpeed = 0.0;   // [m/s]
+    double bondRadius = 0.0;   // [m]
+    double maxSpeed = 0.0;     // [m/s]
     double creationTime = 0.0; // [s] wall time
 };
 
@@ -110,8 +110,7 @@ private:
 
     void place(Simulation<D>& sim, std::mt19937_64& rng) const;
     // Settles until calm; returns the simulated time it took.
-    double settle(Simulation<D>& sim, int cycle, double fallTime,
-                  const ProgressFn& progress) const;
+    double settle(Simulation<D>& sim, int cycle, double fallTime, const ProgressFn& progress) const;
 };
 
 // Figures of a bed; zeroPlaneDepth is p of H_bed = H0 - p d in the paper's notation, measured
@@ -130,6 +129,9 @@ double installCrust(Simulation<D>& sim, const CrustParameters& crust, const Grai
                     double surfaceHeight, std::uint64_t seed, double gravity = 9.81);
 
 // Uniform draw in [0, 1) from a 64-bit generator, the same on every platform.
-inline double uniform01(std::mt19937_64& rng) { return (rng() >> 11) * 0x1.0p-53; }
+inline double uniform01(std::mt19937_64& rng)
+{
+    return (rng() >> 11) * 0x1.0p-53;
+}
 
 } // namespace dem

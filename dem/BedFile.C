@@ -62,7 +62,10 @@ private:
 class Reader
 {
 public:
-    Reader(std::string path, std::vector<char> data) : path_(std::move(path)), data_(std::move(data)) {}
+    Reader(std::string path, std::vector<char> data)
+        : path_(std::move(path)), data_(std::move(data))
+    {
+    }
     template <class T> T get()
     {
         if (pos_ + sizeof(T) > data_.size())
@@ -120,7 +123,8 @@ std::vector<char> slurp(const std::string& path)
     {
         throw BedFileError(path, "cannot be opened (no bed yet? create it with the case's Allrun)");
     }
-    return std::vector<char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return std::vector<char>((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
 }
 
 // Checks magic, version and checksum; returns a reader positioned after the version.
@@ -147,8 +151,8 @@ Reader open(const std::string& path)
     if (version != bedFileVersion)
     {
         std::ostringstream msg;
-        msg << "has format version " << version << ", this solver reads version "
-            << bedFileVersion << " (create the bed again)";
+        msg << "has format version " << version << ", this solver reads version " << bedFileVersion
+            << " (create the bed again)";
         throw BedFileError(path, msg.str());
     }
     if (stored != computed)
@@ -205,7 +209,7 @@ void writeBed(const std::string& path, const Simulation<D>& sim, const BedFileIn
         w.put(static_cast<std::uint8_t>(p.group[i]));
         w.put(p.radius[i]);
         w.put(p.mass[i]);
-        w.put(static_cast<std::uint8_t>(p.inverseMass[i] == 0.0));  // fixed
+        w.put(static_cast<std::uint8_t>(p.inverseMass[i] == 0.0)); // fixed
         w.putVec<D>(p.position[i]);
         w.putVec<D>(p.velocity[i]);
         w.putSpin<D>(p.angularVelocity[i]);

@@ -19,11 +19,11 @@ namespace dem
 
 struct ContactParameters
 {
-    double normalStiffness = 2e6;       // [N/m] kn, Table 1 of the paper
-    double tangentialStiffness = 2e6;   // [N/m] ks, Table 1
-    double normalDampingRatio = 0.2;    // [-] βn, Table 1
+    double normalStiffness = 2e6;        // [N/m] kn, Table 1 of the paper
+    double tangentialStiffness = 2e6;    // [N/m] ks, Table 1
+    double normalDampingRatio = 0.2;     // [-] βn, Table 1
     double tangentialDampingRatio = 0.2; // [-] βs, Table 1
-    double friction = 0.3;              // [-] μ, Table 1
+    double friction = 0.3;               // [-] μ, Table 1
 
     // Throws InputError naming the offending key (prefix + "/normalStiffness", ...).
     void validate(const std::string& prefix = "contact") const;
@@ -38,7 +38,10 @@ inline double dampingCoefficient(double dampingRatio, double stiffness, double e
     return 2.0 * dampingRatio * std::sqrt(stiffness * effectiveMass);
 }
 
-inline double effectiveMass(double m1, double m2) { return m1 * m2 / (m1 + m2); }
+inline double effectiveMass(double m1, double m2)
+{
+    return m1 * m2 / (m1 + m2);
+}
 
 // Magnitude of the normal force [N], positive when repulsive. approachSpeed > 0 while closing.
 // The force is not clipped at zero: clipping would change the restitution away from

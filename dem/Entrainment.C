@@ -111,8 +111,8 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim, const std::vector<b
         }
         Vec<D> slip = -p.velocity[i];
         slip[0] += wind_.velocity(p.position[i][verticalAxis]);
-        const Vec<D> f =
-            drag::force(p.mass[i], 2.0 * p.radius[i], relaxation_[i], fluid_.kinematicViscosity, slip);
+        const Vec<D> f = drag::force(p.mass[i], 2.0 * p.radius[i], relaxation_[i],
+                                     fluid_.kinematicViscosity, slip);
         p.force[i] += f;
         total_ += f;
     }

@@ -9,8 +9,7 @@
 namespace dem
 {
 
-template <int D>
-ExposureMap<D>::ExposureMap(const Box<D>& box, double columnWidth) : box_(box)
+template <int D> ExposureMap<D>::ExposureMap(const Box<D>& box, double columnWidth) : box_(box)
 {
     requirePositive("exposure/columnWidth", columnWidth);
     columns_[0] = std::max(1, static_cast<int>(std::ceil(box.length[0] / columnWidth)));
@@ -31,7 +30,8 @@ template <int D> void ExposureMap<D>::compute(const Particles<D>& p, std::vector
     const double cz = D == 3 ? box_.length[2] / columns_[1] : 1.0;
 
     // Visits every column whose centre lies in the plan of grain i, across the periodic sides.
-    auto forColumns = [&](std::size_t i, auto&& visit) {
+    auto forColumns = [&](std::size_t i, auto&& visit)
+    {
         const double r = p.radius[i];
         const double x = p.position[i][0];
         const double z = D == 3 ? p.position[i][spanwiseAxis] : 0.0;
@@ -60,15 +60,17 @@ template <int D> void ExposureMap<D>::compute(const Particles<D>& p, std::vector
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         const double y = p.position[i][verticalAxis];
-        forColumns(i, [&](int column, double halfChord) {
-            ++samples_[i];
-            const double top = y + halfChord;
-            if (top > topHeight_[column])
-            {
-                topHeight_[column] = top;
-                owner_[column] = static_cast<int>(i);
-            }
-        });
+        forColumns(i,
+                   [&](int column, double halfChord)
+                   {
+                       ++samples_[i];
+                       const double top = y + halfChord;
+                       if (top > topHeight_[column])
+                       {
+                           topHeight_[column] = top;
+                           owner_[column] = static_cast<int>(i);
+                       }
+                   });
     }
     fraction.assign(p.size(), 0.0);
     for (int owner : owner_)

@@ -28,10 +28,10 @@ public:
 private:
     Box<D> box_;
     double width_;
-    int columns_[2] = {1, 1};        // along x, and along z in 3D
-    std::vector<double> topHeight_;  // [m] highest surface in each column
-    std::vector<int> owner_;         // grain owning each column, -1 if none
-    std::vector<int> samples_;       // columns inside each grain's plan
+    int columns_[2] = {1, 1};       // along x, and along z in 3D
+    std::vector<double> topHeight_; // [m] highest surface in each column
+    std::vector<int> owner_;        // grain owning each column, -1 if none
+    std::vector<int> samples_;      // columns inside each grain's plan
 };
 
 } // namespace dem

@@ -4,8 +4,8 @@
 #include "Error.H"
 
 #include <algorithm>
-#include <cmath>
 #include <cassert>
+#include <cmath>
 #include <sstream>
 
 namespace dem

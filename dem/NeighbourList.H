@@ -26,7 +26,8 @@ public:
     std::vector<VecD> shear; // [m] tangential spring of the pair, zero when not touching
     std::vector<double> sqrtEffectiveMass; // [sqrt(kg)] of the pair, for the dashpots
 
-    // Periodic shifts by image code: sx+1 in 2D, (sx+1) + 3 (sz+1) in 3D, with sx, sz in {-1, 0, 1}.
+    // Periodic shifts by image code: sx+1 in 2D, (sx+1) + 3 (sz+1) in 3D, with sx, sz in {-1, 0,
+    // 1}.
     std::array<VecD, D == 2 ? 3 : 9> shift;
 
     // Builds the list for grains at the given positions (already wrapped into the box) and

@@ -25,30 +25,29 @@ namespace dem
 
 struct BondParameters
 {
-    double youngsModulus = 1e6;      // [Pa] E, Table 1
-    double stiffnessRatio = 1.0;     // [-] kn_b / ks_b, as kn/ks of the contacts (Table 1)
-    double normalStrengthMin = 4e4;  // [Pa] sigma_c, Table 1
-    double normalStrengthMax = 5e4;  // [Pa]
-    double shearStrengthMin = 4e4;   // [Pa] tau_c, Table 1
-    double shearStrengthMax = 5e4;   // [Pa]
+    double youngsModulus = 1e6;     // [Pa] E, Table 1
+    double stiffnessRatio = 1.0;    // [-] kn_b / ks_b, as kn/ks of the contacts (Table 1)
+    double normalStrengthMin = 4e4; // [Pa] sigma_c, Table 1
+    double normalStrengthMax = 5e4; // [Pa]
+    double shearStrengthMin = 4e4;  // [Pa] tau_c, Table 1
+    double shearStrengthMax = 5e4;  // [Pa]
 
     double meanNormalStrength() const { return 0.5 * (normalStrengthMin + normalStrengthMax); }
     void validate(const std::string& prefix = "crust") const;
 };
 
 // Bond radius [m] from the crust strength: mean(sigma_c) pi r_b^2 = CS G (DESIGN §4).
-double bondRadiusFromStrength(double crustStrength, double grainWeight,
-                              double meanNormalStrength);
+double bondRadiusFromStrength(double crustStrength, double grainWeight, double meanNormalStrength);
 
 // The state of one bond: the two grains, its geometry, its strengths and the forces it carries.
 template <int D> struct Bond
 {
-    std::int32_t i = -1, j = -1; // local grain indices (the pair vector is x_i - x_j)
-    double radius = 0.0;         // [m] r_b
-    double normalStrength = 0.0; // [Pa] sigma_c drawn for this bond
-    double shearStrength = 0.0;  // [Pa] tau_c drawn for this bond
-    double normalForce = 0.0;    // [N] Fn, positive in compression
-    Vec<D> shearForce = Vec<D>::Zero(); // [N] on grain i
+    std::int32_t i = -1, j = -1;           // local grain indices (the pair vector is x_i - x_j)
+    double radius = 0.0;                   // [m] r_b
+    double normalStrength = 0.0;           // [Pa] sigma_c drawn for this bond
+    double shearStrength = 0.0;            // [Pa] tau_c drawn for this bond
+    double normalForce = 0.0;              // [N] Fn, positive in compression
+    Vec<D> shearForce = Vec<D>::Zero();    // [N] on grain i
     Spin<D> moment = Space<D>::zeroSpin(); // [N m] bending (+ twist in 3D) on grain i
     bool broken = false;
 };
@@ -56,9 +55,18 @@ template <int D> struct Bond
 namespace bond
 {
 
-inline double area(double r) { return M_PI * r * r; }
-inline double secondMoment(double r) { return 0.25 * M_PI * r * r * r * r; } // I_b
-inline double polarMoment(double r) { return 0.5 * M_PI * r * r * r * r; }   // J_b = 2 I_b
+inline double area(double r)
+{
+    return M_PI * r * r;
+}
+inline double secondMoment(double r)
+{
+    return 0.25 * M_PI * r * r * r * r;
+} // I_b
+inline double polarMoment(double r)
+{
+    return 0.5 * M_PI * r * r * r * r;
+} // J_b = 2 I_b
 
 // Largest tensile stress [Pa] in the bond: -Fn/A + |M_bending| r_b / I_b.
 inline double tensileStress(double normalForce, double bendingMoment, double r)

@@ -32,9 +32,8 @@ std::size_t Simulation<D>::addGrain(const VecD& x, double radius, double density
 {
     requirePositive("particles/diameter", radius);
     requirePositive("particles/density", density);
-    const auto id = static_cast<std::int64_t>(particles_.size() == 0
-                                                  ? 0
-                                                  : particles_.id.back() + 1);
+    const auto id =
+        static_cast<std::int64_t>(particles_.size() == 0 ? 0 : particles_.id.back() + 1);
     const std::size_t i = particles_.add(x, radius, density, group, id);
     wallShear_[0].push_back(VecD::Zero());
     wallShear_[1].push_back(VecD::Zero());
@@ -223,7 +222,8 @@ template <int D> double Simulation<D>::criticalTimeStep() const
     {
         return std::numeric_limits<double>::infinity();
     }
-    auto limit = [](double omega2, double beta) {
+    auto limit = [](double omega2, double beta)
+    {
         return omega2 > 0.0 ? 2.0 / std::sqrt(omega2) * (std::sqrt(1.0 + beta * beta) - beta)
                             : std::numeric_limits<double>::infinity();
     };
@@ -302,8 +302,8 @@ template <int D> void Simulation<D>::rebuild()
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         const double y = p.position[i][verticalAxis];
-        const bool near = y - p.radius[i] < skin_ ||
-                          (box_.topWall && height - y - p.radius[i] < skin_);
+        const bool near =
+            y - p.radius[i] < skin_ || (box_.topWall && height - y - p.radius[i] < skin_);
         if (near)
         {
             wallCandidates_.push_back(static_cast<int>(i));
@@ -325,8 +325,8 @@ template <int D> void Simulation<D>::checkFinite() const
         if (!p.position[i].allFinite() || !p.velocity[i].allFinite())
         {
             std::ostringstream msg;
-            msg << "grain " << p.id[i] << " has a non-finite position or velocity at t = "
-                << time_ << " s (step " << steps_ << "); the time step is probably too large "
+            msg << "grain " << p.id[i] << " has a non-finite position or velocity at t = " << time_
+                << " s (step " << steps_ << "); the time step is probably too large "
                 << "for the contact stiffness";
             throw NumericalError(msg.str());
         }
@@ -475,15 +475,13 @@ template <int D> void Simulation<D>::wallForces(double historyDt)
             VecD nrm = VecD::Zero(); // from the wall into the box
             nrm[verticalAxis] = wall == 0 ? 1.0 : -1.0;
             const double sqrtMass = std::sqrt(p.mass[i]); // the wall does not move
-            const VecD vRel =
-                p.velocity[i] - Space<D>::spinCross(ri * p.angularVelocity[i], nrm);
+            const VecD vRel = p.velocity[i] - Space<D>::spinCross(ri * p.angularVelocity[i], nrm);
             const double vn = vRel.dot(nrm);
             const VecD vt = vRel - vn * nrm;
-            const double fn =
-                contact::normalForce(kn_, twoBetaN * sqrtKn * sqrtMass, overlap, -vn);
-            const VecD ft = contact::tangentialForce(shear, nrm, vt, historyDt, ks_,
-                                                     twoBetaS * sqrtKs * sqrtMass,
-                                                     mu * std::max(fn, 0.0));
+            const double fn = contact::normalForce(kn_, twoBetaN * sqrtKn * sqrtMass, overlap, -vn);
+            const VecD ft =
+                contact::tangentialForce(shear, nrm, vt, historyDt, ks_,
+                                         twoBetaS * sqrtKs * sqrtMass, mu * std::max(fn, 0.0));
             p.force[i] += fn * nrm + ft;
             p.torque[i] -= ri * Space<D>::cross(nrm, ft);
         }
@@ -542,8 +540,7 @@ template <int D> void Simulation<D>::bondForces(double historyDt)
             const VecD oldTwist = b.moment.dot(nrm) * nrm;
             VecD bend = b.moment - oldTwist;
             bend -= kn * inertia * (turn - twistTurn * nrm);
-            const VecD twistMoment =
-                oldTwist - ks * bond::polarMoment(b.radius) * twistTurn * nrm;
+            const VecD twistMoment = oldTwist - ks * bond::polarMoment(b.radius) * twistTurn * nrm;
             b.moment = bend + twistMoment;
             bending = bend.norm();
             twist = twistMoment.norm();
@@ -610,8 +607,7 @@ template <int D> Energy Simulation<D>::energy() const
         e.rotational += 0.5 / p.inverseInertia[i] * Space<D>::squaredNorm(p.angularVelocity[i]);
         e.gravitational -= p.mass[i] * settings_.gravity.dot(p.position[i]);
         const double y = p.position[i][verticalAxis];
-        const double overlaps[2] = {p.radius[i] - y,
-                                    p.radius[i] - (box_.length[verticalAxis] - y)};
+        const double overlaps[2] = {p.radius[i] - y, p.radius[i] - (box_.length[verticalAxis] - y)};
         for (int wall = 0; wall < (box_.topWall ? 2 : 1); ++wall)
         {
             if (overlaps[wall] > 0.0)
@@ -631,7 +627,8 @@ template <int D> Energy Simulation<D>::energy() const
             const double overlap = p.radius[i] + p.radius[j] - d.norm();
             if (overlap > 0.0)
             {
-                e.elastic += 0.5 * kn_ * overlap * overlap + 0.5 * ks_ * list.shear[k].squaredNorm();
+                e.elastic +=
+                    0.5 * kn_ * overlap * overlap + 0.5 * ks_ * list.shear[k].squaredNorm();
             }
         }
     }

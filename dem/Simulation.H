@@ -71,8 +71,7 @@ public:
     const NeighbourList<D>& neighbours() const { return list_; }
 
     // Adds a grain at rest; returns its index. Invalidates forces and the neighbour list.
-    std::size_t addGrain(const VecD& x, double radius, double density,
-                         Group group = Group::sand);
+    std::size_t addGrain(const VecD& x, double radius, double density, Group group = Group::sand);
     // Removes the flagged grains (and their contact history and bonds).
     void removeGrains(const std::vector<bool>& remove);
     // A fixed grain keeps its position and spin (infinite mass and inertia).
@@ -145,7 +144,7 @@ private:
     Particles<D> particles_;
     NeighbourList<D> list_;
     std::vector<VecD> positionAtBuild_;
-    std::vector<VecD> wallShear_[2]; // tangential springs with the bottom [0] and top [1] walls
+    std::vector<VecD> wallShear_[2];  // tangential springs with the bottom [0] and top [1] walls
     std::vector<int> wallCandidates_; // grains within a skin of a wall at the last rebuild
     std::vector<ForceHook> hooks_;
     BondParameters bondParameters_;

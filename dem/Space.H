@@ -44,6 +44,9 @@ constexpr int verticalAxis = 1;
 constexpr int spanwiseAxis = 2;
 
 // Periodic axes: x always, z in 3D; y is bounded by walls.
-template <int D> constexpr bool isPeriodicAxis(int axis) { return axis != verticalAxis; }
+template <int D> constexpr bool isPeriodicAxis(int axis)
+{
+    return axis != verticalAxis;
+}
 
 } // namespace dem

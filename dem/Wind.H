@@ -26,10 +26,10 @@ struct FluidProperties
 
 struct LogLawWind
 {
-    double uStar = 0.0;      // [m/s]
-    double kappa = 0.4;      // [-]
-    double roughness = 0.0;  // [m] z0
-    double zeroPlane = 0.0;  // [m] y0
+    double uStar = 0.0;     // [m/s]
+    double kappa = 0.4;     // [-]
+    double roughness = 0.0; // [m] z0
+    double zeroPlane = 0.0; // [m] y0
 
     // Streamwise wind speed [m/s] at height y [m].
     double velocity(double y) const

@@ -1,6 +1,8 @@
 // Settings -> bed: creation, the bed file's fit to the case, crust installation and the summary.
 #include "BedSetup.H"
 
+#include "TextOutput.H"
+
 #include "Bed.H"
 
 #include <cmath>
@@ -25,13 +27,7 @@ bool same(double a, double b)
 // JSON has no NaN or infinity: those are written as null.
 std::string json(double value)
 {
-    if (!std::isfinite(value))
-    {
-        return "null";
-    }
-    std::ostringstream os;
-    os << std::setprecision(10) << value;
-    return os.str();
+    return jsonNumber(value);
 }
 
 } // namespace
@@ -173,18 +169,13 @@ void writeBedSummary(const std::string& path, const dem::BedSummary& summary, co
        << "  \"bondRadiusRatio\": " << json(summary.bondRadius / (0.5 * d)) << "\n"
        << "}\n";
     // clang-format on
-    const std::string temporary = path + ".writing";
+    try
     {
-        std::ofstream out(temporary, std::ios::trunc);
-        out << os.str();
-        if (!out)
-        {
-            throw dem::BedFileError(temporary, "could not be written");
-        }
+        replaceFile(path, os.str());
     }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    catch (const std::runtime_error& e)
     {
-        throw dem::BedFileError(path, "could not be renamed from " + temporary);
+        throw dem::BedFileError(path, e.what());
     }
 }
 

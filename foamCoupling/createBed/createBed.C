@@ -12,6 +12,7 @@
 
 #include "BedSetup.H"
 #include "DemDictionary.H"
+#include "TextOutput.H"
 
 #include "IOdictionary.H"
 #include "OSspecific.H"
@@ -26,20 +27,9 @@
 namespace
 {
 
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start)
-{
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string format(double value, int precision = 4)
-{
-    std::ostringstream os;
-    os.precision(precision);
-    os << value;
-    return os.str();
-}
+using entrain::Clock;
+using entrain::format;
+using entrain::secondsSince;
 
 // Where an error happened, to say what the user can do about it.
 enum class Stage

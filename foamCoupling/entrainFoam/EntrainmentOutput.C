@@ -1,6 +1,8 @@
 // CSV and JSON of the take-off events of one run.
 #include "EntrainmentOutput.H"
 
+#include "TextOutput.H"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -13,32 +15,9 @@ namespace entrain
 
 namespace
 {
-void replaceFile(const std::string& path, const std::string& content)
-{
-    const std::string temporary = path + ".writing";
-    {
-        std::ofstream out(temporary, std::ios::trunc);
-        out << content;
-        if (!out)
-        {
-            throw std::runtime_error("cannot write " + temporary);
-        }
-    }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0)
-    {
-        throw std::runtime_error("cannot rename " + temporary + " to " + path);
-    }
-}
-
 std::string number(double v)
 {
-    if (!std::isfinite(v))
-    {
-        return "null";
-    }
-    std::ostringstream s;
-    s << std::setprecision(10) << v;
-    return s.str();
+    return jsonNumber(v);
 }
 } // namespace
 
@@ -52,8 +31,8 @@ void writeTakeoffCsv(const std::string& path, const std::vector<dem::TakeoffEven
         const double z = D == 3 ? e.position[D - 1] : 0.0;
         const double uz = D == 3 ? e.velocity[D - 1] : 0.0;
         s << e.time << ',' << e.id << ',' << (e.group == dem::Group::crust ? "crust" : "sand")
-          << ',' << e.position[0] << ',' << e.position[1] << ',' << z << ',' << e.velocity[0]
-          << ',' << e.velocity[1] << ',' << uz << ',' << e.speed << ',' << e.angleDeg << '\n';
+          << ',' << e.position[0] << ',' << e.position[1] << ',' << z << ',' << e.velocity[0] << ','
+          << e.velocity[1] << ',' << uz << ',' << e.speed << ',' << e.angleDeg << '\n';
     }
     replaceFile(path, s.str());
 }
@@ -75,8 +54,7 @@ void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEven
     std::ostringstream s;
     s << "{\n"
       << "  \"uStar\": " << number(f.uStar) << ",\n"
-      << "  \"responseTime\": " << (events.empty() ? "null" : number(events.front().time))
-      << ",\n"
+      << "  \"responseTime\": " << (events.empty() ? "null" : number(events.front().time)) << ",\n"
       << "  \"entrained\": " << events.size() << ",\n"
       << "  \"entrainedCrust\": " << crust << ",\n"
       << "  \"meanSpeed\": " << number(events.empty() ? nan : speed / n) << ",\n"

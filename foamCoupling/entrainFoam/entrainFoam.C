@@ -14,6 +14,7 @@
 #include "DemDictionary.H"
 #include "Entrainment.H"
 #include "EntrainmentOutput.H"
+#include "TextOutput.H"
 
 #include "IOdictionary.H"
 #include "OSspecific.H"
@@ -29,28 +30,16 @@
 namespace
 {
 
-using Clock = std::chrono::steady_clock;
-
-double secondsSince(Clock::time_point start)
-{
-    return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-std::string format(double value, int precision = 4)
-{
-    std::ostringstream os;
-    os.precision(precision);
-    os << value;
-    return os.str();
-}
+using entrain::Clock;
+using entrain::format;
+using entrain::secondsSince;
 
 // Exposure is recomputed every this many DEM steps: a grain moves less than 1e-3 d in that time
 // at the speeds of entrainment (1 m/s x 10 x 3e-7 s), far below the height map's d/10 columns.
 constexpr int exposureInterval = 10;
 
 template <int D>
-void run(const entrain::CaseSettings& s, const std::string& caseDir, double endTime,
-         long stopAfter)
+void run(const entrain::CaseSettings& s, const std::string& caseDir, double endTime, long stopAfter)
 {
     using Foam::endl;
     using Foam::Info;
@@ -66,9 +55,9 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
          << " m, zero plane " << format(bed.zeroPlane).c_str() << " m";
     if (bed.bonds > 0)
     {
-        Info << "; crust CT = " << s.crust.thickness << " D, CS = " << s.crust.strength << " G: "
-             << bed.crustGrains << " grains, " << bed.bonds << " bonds, r_b = "
-             << format(bed.bondRadius).c_str() << " m";
+        Info << "; crust CT = " << s.crust.thickness << " D, CS = " << s.crust.strength
+             << " G: " << bed.crustGrains << " grains, " << bed.bonds
+             << " bonds, r_b = " << format(bed.bondRadius).c_str() << " m";
     }
     Info << endl;
 
@@ -105,9 +94,9 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
             const double wall = secondsSince(start);
             const double done = sim.time() / endTime;
             Info << "t = " << format(sim.time()).c_str() << " s (" << format(100 * done, 3).c_str()
-                 << " %), ETA " << format(wall / done * (1 - done), 3).c_str()
-                 << " s, airborne " << monitor.airborne(sim) << ", entrained "
-                 << monitor.events().size() << ", bonds broken " << sim.bondsBroken() << ", "
+                 << " %), ETA " << format(wall / done * (1 - done), 3).c_str() << " s, airborne "
+                 << monitor.airborne(sim) << ", entrained " << monitor.events().size()
+                 << ", bonds broken " << sim.bondsBroken() << ", "
                  << format(sim.steps() / wall, 3).c_str() << " steps/s" << endl;
         }
     }

@@ -40,7 +40,8 @@ std::string tempPath(const std::string& name)
 std::vector<char> bytes(const std::string& path)
 {
     std::ifstream in(path, std::ios::binary);
-    return std::vector<char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return std::vector<char>((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
 }
 } // namespace
 
@@ -55,8 +56,8 @@ TEST(Bed, NarrowPaperBedIsCalmAndDense)
     EXPECT_GT(s.porosity, 0.395);
     EXPECT_LT(s.porosity, 0.47);
     std::cout << "narrow bed: " << s.grains << " grains, porosity " << s.porosity
-              << ", coordination " << s.coordination << ", surface "
-              << s.surfaceHeight / diameter << " d\n";
+              << ", coordination " << s.coordination << ", surface " << s.surfaceHeight / diameter
+              << " d\n";
     // The cut at H0 = 12 d leaves a surface near 12 d.
     EXPECT_NEAR(s.surfaceHeight / diameter, 12.0, 1.0);
     EXPECT_GT(s.coordination, 2.5);
@@ -158,7 +159,8 @@ TEST(BedFile, BrokenFilesGiveClearErrors)
     const std::string path = tempPath("bedC.dat");
     writeBed(path, sim, BedFileInfo{2, diameter, density, 1, 0, 0});
     const auto good = bytes(path);
-    auto expectError = [&](const std::vector<char>& content, const std::string& words) {
+    auto expectError = [&](const std::vector<char>& content, const std::string& words)
+    {
         const std::string bad = tempPath("bedBad.dat");
         std::ofstream(bad, std::ios::binary).write(content.data(), content.size());
         try
@@ -194,7 +196,6 @@ TEST(BedFile, BrokenFilesGiveClearErrors)
 template <class T> class ExposureTest : public ::testing::Test
 {
 };
-using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
 TYPED_TEST_SUITE(ExposureTest, Dimensions);
 
 TYPED_TEST(ExposureTest, CoveredGrainIsHiddenTopOfAPileIsExposed)
@@ -212,15 +213,15 @@ TYPED_TEST(ExposureTest, CoveredGrainIsHiddenTopOfAPileIsExposed)
                   density, Group::sand, 1);
         }
     }
-    const std::size_t top = p.add(vec<D>(7 * diameter, 3 * radius, 7 * diameter), radius,
-                                  density, Group::sand, 2);
-    const std::size_t base = p.add(vec<D>(7 * diameter, radius, 7 * diameter), radius, density,
-                                   Group::sand, 3);
+    const std::size_t top =
+        p.add(vec<D>(7 * diameter, 3 * radius, 7 * diameter), radius, density, Group::sand, 2);
+    const std::size_t base =
+        p.add(vec<D>(7 * diameter, radius, 7 * diameter), radius, density, Group::sand, 3);
     ExposureMap<D> map(box<D>(w, w, w), 0.05 * diameter);
     std::vector<double> f;
     map.compute(p, f);
-    EXPECT_EQ(f[0], 0.0);                      // fully covered: no drag
-    EXPECT_NEAR(f[top], 1.0, 1e-12);           // top of the pile: all of it visible
-    EXPECT_EQ(f[base], 0.0);                   // right under it
-    EXPECT_GT(f[1], 0.0);                      // the lid is visible
+    EXPECT_EQ(f[0], 0.0);            // fully covered: no drag
+    EXPECT_NEAR(f[top], 1.0, 1e-12); // top of the pile: all of it visible
+    EXPECT_EQ(f[base], 0.0);         // right under it
+    EXPECT_GT(f[1], 0.0);            // the lid is visible
 }

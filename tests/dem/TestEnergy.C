@@ -11,7 +11,6 @@ using namespace dem::test;
 template <class T> class EnergyBalance : public ::testing::Test
 {
 };
-using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
 TYPED_TEST_SUITE(EnergyBalance, Dimensions);
 
 TYPED_TEST(EnergyBalance, IsConservedWithoutDampingOrFriction)

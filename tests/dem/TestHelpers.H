@@ -3,8 +3,14 @@
 
 #include "Simulation.H"
 
+#include <gtest/gtest.h>
+#include <type_traits>
+
 namespace dem::test
 {
+
+// The dimensions every engine test runs in (typed tests).
+using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
 
 constexpr double diameter = 200e-6; // [m] Table 1
 constexpr double radius = 0.5 * diameter;
@@ -34,6 +40,9 @@ template <int D> Vec<D> vec(double x, double y, double z = 0.0)
     return v;
 }
 
-inline double grainMass() { return Particles<2>::sphereMass(radius, density); }
+inline double grainMass()
+{
+    return Particles<2>::sphereMass(radius, density);
+}
 
 } // namespace dem::test

@@ -12,7 +12,6 @@ using namespace dem::test;
 template <class T> class Neighbours : public ::testing::Test
 {
 };
-using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
 TYPED_TEST_SUITE(Neighbours, Dimensions);
 
 namespace
@@ -98,7 +97,8 @@ TYPED_TEST(Neighbours, HistorySurvivesARebuild)
     NeighbourList<D> list;
     list.build(p, b, 0.3 * diameter);
     // Mark each pair's spring with a value that identifies the pair as seen from (i, j).
-    auto mark = [](int i, int j) {
+    auto mark = [](int i, int j)
+    {
         Vec<D> v = Vec<D>::Zero();
         v[0] = 1e-9 * (i + 1);
         v[1] = 1e-12 * (j + 1);

@@ -11,7 +11,6 @@ using namespace dem::test;
 template <class T> class ParallelBondTest : public ::testing::Test
 {
 };
-using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
 TYPED_TEST_SUITE(ParallelBondTest, Dimensions);
 
 namespace
@@ -85,16 +84,18 @@ TYPED_TEST(ParallelBondTest, BreaksInBendingAtSigmaCIOverR)
         sim.particles().angularVelocity[0][2] = 10.0;
         sim.particles().angularVelocity[1][2] = -10.0;
     }
-    const double m = loadAtBreak(sim, [](const Bond<D>& b) {
-        if constexpr (D == 2)
-        {
-            return std::abs(b.moment);
-        }
-        else
-        {
-            return b.moment.norm();
-        }
-    });
+    const double m = loadAtBreak(sim,
+                                 [](const Bond<D>& b)
+                                 {
+                                     if constexpr (D == 2)
+                                     {
+                                         return std::abs(b.moment);
+                                     }
+                                     else
+                                     {
+                                         return b.moment.norm();
+                                     }
+                                 });
     const double expected = strength * bond::secondMoment(bondRadius) / bondRadius;
     EXPECT_NEAR(m / expected, 1.0, 0.005);
     EXPECT_LT(sim.bonds()[0].shearForce.norm(), 1e-3 * strength * bond::area(bondRadius));
@@ -108,7 +109,8 @@ TYPED_TEST(ParallelBondTest, AfterBreakingTheContactLawAloneActs)
     loadAtBreak(sim, [](const Bond<D>& b) { return -b.normalForce; });
     // Push the grains back into each other: the force is the contact's kn * overlap (+ damping).
     sim.particles().velocity[0][0] = -0.01;
-    const double gap = (sim.particles().position[0] - sim.particles().position[1]).norm() - diameter;
+    const double gap =
+        (sim.particles().position[0] - sim.particles().position[1]).norm() - diameter;
     sim.run(static_cast<long>((gap + 1e-7) / 0.01 / sim.timeStep()));
     const double overlap =
         diameter - (sim.particles().position[0] - sim.particles().position[1]).norm();
@@ -146,15 +148,17 @@ TYPED_TEST(ParallelBondTest, ChainDeflectsAsAnEulerBernoulliCantilever)
     // Tip load and a viscous damping that brings the chain to rest.
     const double rate = 2.0 * std::sqrt(3.0 * bp.youngsModulus * inertia / std::pow(length, 3) /
                                         (0.25 * bonds * grainMass()));
-    sim.addForceHook([&](Simulation<D>& sm) {
-        auto& p = sm.particles();
-        p.force[bonds][verticalAxis] -= load;
-        for (std::size_t i = 0; i < p.size(); ++i)
+    sim.addForceHook(
+        [&](Simulation<D>& sm)
         {
-            p.force[i] -= rate * p.mass[i] * p.velocity[i];
-            p.torque[i] -= rate * 0.4 * p.mass[i] * radius * radius * p.angularVelocity[i];
-        }
-    });
+            auto& p = sm.particles();
+            p.force[bonds][verticalAxis] -= load;
+            for (std::size_t i = 0; i < p.size(); ++i)
+            {
+                p.force[i] -= rate * p.mass[i] * p.velocity[i];
+                p.torque[i] -= rate * 0.4 * p.mass[i] * radius * radius * p.angularVelocity[i];
+            }
+        });
     sim.setTimeStep(0.5 * sim.criticalTimeStep());
     const double period = 2 * M_PI / (0.5 * rate);
     sim.run(static_cast<long>(10 * period / sim.timeStep()));

@@ -11,7 +11,6 @@ using namespace dem::test;
 template <class T> class TimeStep : public ::testing::Test
 {
 };
-using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
 TYPED_TEST_SUITE(TimeStep, Dimensions);
 
 namespace

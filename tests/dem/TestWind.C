@@ -11,7 +11,6 @@ using namespace dem::test;
 template <class T> class WindTest : public ::testing::Test
 {
 };
-using Dimensions = ::testing::Types<std::integral_constant<int, 2>, std::integral_constant<int, 3>>;
 TYPED_TEST_SUITE(WindTest, Dimensions);
 
 TEST(LogLaw, ValueAtGivenHeightsAndZeroBelowTheRoughness)
@@ -81,7 +80,8 @@ TYPED_TEST(WindTest, SchillerNaumannGrainFollowsTheODE)
     sim.setTimeStep(std::min(0.5 * sim.criticalTimeStep(), tp / 20000));
     // Independent reference: RK4 of dv/dt = (u - v) f(Re) / T_p with a fine step.
     auto rhs = [&](double v) {
-        return (u - v) / tp * drag::schillerNaumann(diameter * std::abs(u - v) / f.kinematicViscosity);
+        return (u - v) / tp *
+               drag::schillerNaumann(diameter * std::abs(u - v) / f.kinematicViscosity);
     };
     double v = 0.0, t = 0.0;
     const double h = tp / 1e5;

@@ -45,7 +45,8 @@ Options parse(int argc, char** argv)
     o.input = kv["--input"];
     o.steps = std::stol(kv["--steps"]);
     o.dt = std::stod(kv["--dt"]);
-    auto num = [&](const char* key, double& v) {
+    auto num = [&](const char* key, double& v)
+    {
         if (kv.count(key))
         {
             v = std::stod(kv[key]);
@@ -128,8 +129,7 @@ template <int D> int run(const Options& o, std::istringstream& in, const double 
               << "\n";
     std::cout << "meanHeight=" << meanHeight << " kineticEnergy=" << sim.energy().kinetic()
               << " maxSpeed=" << sim.maxSpeed() << "\n";
-    std::cout << "wallTime=" << wall << " particleStepsPerSecond=" << n * o.steps / wall
-              << "\n";
+    std::cout << "wallTime=" << wall << " particleStepsPerSecond=" << n * o.steps / wall << "\n";
     return 0;
 }
 

@@ -1,0 +1,63 @@
+// Small helpers shared by the applications' outputs: numbers for JSON (no NaN or infinity: null),
+// files replaced whole (written to a temporary name, then renamed), and wall-clock figures for
+// progress lines.
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace entrain
+{
+
+inline std::string jsonNumber(double value)
+{
+    if (!std::isfinite(value))
+    {
+        return "null";
+    }
+    std::ostringstream os;
+    os << std::setprecision(10) << value;
+    return os.str();
+}
+
+// Writes content to path + ".writing" and renames it to path; throws std::runtime_error.
+inline void replaceFile(const std::string& path, const std::string& content)
+{
+    const std::string temporary = path + ".writing";
+    {
+        std::ofstream out(temporary, std::ios::trunc);
+        out << content;
+        if (!out)
+        {
+            throw std::runtime_error(temporary + ": could not be written");
+        }
+    }
+    if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    {
+        throw std::runtime_error(path + ": could not be renamed from " + temporary);
+    }
+}
+
+using Clock = std::chrono::steady_clock;
+
+inline double secondsSince(Clock::time_point start)
+{
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// A number with a few significant digits, for progress lines.
+inline std::string format(double value, int precision = 4)
+{
+    std::ostringstream os;
+    os.precision(precision);
+    os << value;
+    return os.str();
+}
+
+} // namespace entrain
