@@ -13,8 +13,8 @@
 //                            shearStrength are (min max) or one number (min = max)
 //   bed { ... }              dem::BedParameters (Bed.H)
 //   fluid { density; kinematicViscosity; }                                      kg/m^3, m^2/s
-//   wind { uStar; kappa; roughness; zeroPlaneDepth; dragModel schillerNaumann; }
-//                            m/s, -, [d], [d]
+//   wind { uStar; kappa; roughness; zeroPlaneDepth; dragModel schillerNaumann;
+//          exposureInterval; }    m/s, -, [d], [d], -, DEM steps
 //   coupling { mode prescribed|oneWay|twoWay; }
 //   numerics { stiffnessScale; timeStepFactor; skin; }                          -, -, [d]
 #pragma once
@@ -45,6 +45,7 @@ struct WindSettings
     double roughness = 1.0 / 30.0; // [d] z0 = d/30
     double zeroPlaneDepth = 0.5;   // [d] p: y0 = surface height - p d (dem::summarise)
     DragModel dragModel = DragModel::schillerNaumann;
+    int exposureInterval = 10; // [DEM steps] between recomputations of the exposed grains
 };
 
 // How the wind reaches the grains (DESIGN §5).

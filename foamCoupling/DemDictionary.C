@@ -51,7 +51,8 @@ const Keys bedKeys{"grains",
                    "quench",
                    "seed"};
 const Keys fluidKeys{"density", "kinematicViscosity"};
-const Keys windKeys{"uStar", "kappa", "roughness", "zeroPlaneDepth", "dragModel"};
+const Keys windKeys{"uStar", "kappa", "roughness", "zeroPlaneDepth", "dragModel",
+                    "exposureInterval"};
 const Keys couplingKeys{"mode"};
 const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin"};
 const Keys topKeys{"dimension", "particles", "contact",  "crust",   "bed",
@@ -524,6 +525,7 @@ WindSettings readWindSettings(const Foam::dictionary& wind)
         models.emplace_back(name(m));
     }
     w.dragModel = dragModels[s.choice("dragModel", models)];
+    w.exposureInterval = static_cast<int>(s.integer("exposureInterval", 1, 1000000));
     s.check(
         [&]
         {

@@ -34,10 +34,6 @@ using entrain::Clock;
 using entrain::format;
 using entrain::secondsSince;
 
-// Exposure is recomputed every this many DEM steps: a grain moves less than 1e-3 d in that time
-// at the speeds of entrainment (1 m/s x 10 x 3e-7 s), far below the height map's d/10 columns.
-constexpr int exposureInterval = 10;
-
 template <int D>
 void run(const entrain::CaseSettings& s, const std::string& caseDir, double endTime, long stopAfter)
 {
@@ -63,7 +59,8 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
 
     const dem::LogLawWind wind{s.wind.uStar, s.wind.kappa, s.roughnessLength(), bed.zeroPlane};
     const dem::FluidProperties fluid{s.fluid.density, s.fluid.kinematicViscosity};
-    dem::WindDrag<D> drag(wind, fluid, 0.1 * s.smallestDiameter(), exposureInterval, sim.box());
+    dem::WindDrag<D> drag(wind, fluid, 0.1 * s.smallestDiameter(), s.wind.exposureInterval,
+                          sim.box());
     dem::EntrainmentMonitor<D> monitor(bed.surfaceHeight);
     sim.addForceHook([&](dem::Simulation<D>& sm) { drag.apply(sm, &monitor.entrained()); });
 
