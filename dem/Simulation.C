@@ -30,7 +30,7 @@ Simulation<D>::Simulation(const Box<D>& box, const ContactParameters& contact,
 template <int D>
 std::size_t Simulation<D>::addGrain(const VecD& x, double radius, double density, Group group)
 {
-    requirePositive("particles/diameter", radius);
+    requirePositive("particles/diameter", 2.0 * radius);
     requirePositive("particles/density", density);
     const auto id =
         static_cast<std::int64_t>(particles_.size() == 0 ? 0 : particles_.id.back() + 1);

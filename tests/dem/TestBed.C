@@ -5,6 +5,7 @@
 #include "TestHelpers.H"
 
 #include <cstdio>
+#include <unistd.h>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <iostream>
@@ -32,9 +33,10 @@ Simulation<2> narrowBed()
     return bed;
 }
 
+// A file in the temporary folder, unique to this process (test runs may overlap).
 std::string tempPath(const std::string& name)
 {
-    return ::testing::TempDir() + name;
+    return ::testing::TempDir() + std::to_string(::getpid()) + "-" + name;
 }
 
 std::vector<char> bytes(const std::string& path)
