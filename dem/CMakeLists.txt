@@ -9,6 +9,7 @@ add_library(dem
   Bed.C
   BedFile.C
   Entrainment.C
+  VtkWriter.C
   Simulation.C
 )
 target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -4,8 +4,10 @@
 // window (system/controlDict endTime), writing postProcessing/entrainment/takeoff.csv and
 // summary.json (DESIGN §9).
 //
-// usage: entrainFoam [-case DIR] [-stopAfter N]
+// usage: entrainFoam [-case DIR] [-stopAfter N] [-noVTK]
 //   -stopAfter N   stop at the N-th take-off (the threshold search needs only the first)
+//   -noVTK         no VTK/ output (otherwise grains and bonds every writeInterval of
+//                  system/controlDict, in seconds of simulated time, for ParaView)
 //
 // coupling/mode prescribed is the paper's log-law wind; oneWay and twoWay (an OpenFOAM flow) are
 // recognised but not implemented yet, and stop with a message.
@@ -14,6 +16,7 @@
 #include "DemDictionary.H"
 #include "Entrainment.H"
 #include "EntrainmentOutput.H"
+#include "VtkWriter.H"
 #include "TextOutput.H"
 
 #include "IOdictionary.H"
@@ -34,8 +37,55 @@ using entrain::Clock;
 using entrain::format;
 using entrain::secondsSince;
 
+// Grains and bonds for ParaView: VTK/particles_<k>.vtp, VTK/bonds_<k>.vtp and their .pvd series.
+template <int D> class VtkOutput
+{
+public:
+    VtkOutput(const std::string& caseDir, double interval)
+        : folder_(caseDir + "/VTK"), interval_(interval), grains_(folder_ + "/particles.pvd"),
+          bonds_(folder_ + "/bonds.pvd")
+    {
+        if (interval_ > 0.0)
+        {
+            Foam::mkDir(folder_);
+        }
+    }
+    // Writes when the time has reached the next write time, or when forced (the start and the
+    // end of the run) unless this time is written already.
+    void maybeWrite(const dem::Simulation<D>& sim, const dem::WindDrag<D>& drag,
+                    const dem::EntrainmentMonitor<D>& monitor, bool force = false)
+    {
+        const bool due = sim.time() >= next_ - 1e-12;
+        const bool written = count_ > 0 && sim.time() <= lastTime_;
+        if (!(interval_ > 0.0) || written || !(due || force))
+        {
+            return;
+        }
+        lastTime_ = sim.time();
+        const std::string k = std::to_string(count_++);
+        dem::writeGrainsVtp(folder_ + "/particles_" + k + ".vtp", sim, drag.exposedFraction(),
+                            monitor.entrained());
+        dem::writeBondsVtp(folder_ + "/bonds_" + k + ".vtp", sim);
+        grains_.add(sim.time(), "particles_" + k + ".vtp");
+        bonds_.add(sim.time(), "bonds_" + k + ".vtp");
+        while (next_ <= sim.time() + 1e-12)
+        {
+            next_ += interval_;
+        }
+    }
+
+private:
+    std::string folder_;
+    double interval_;
+    double next_ = 0.0;
+    double lastTime_ = 0.0;
+    long count_ = 0;
+    dem::PvdSeries grains_, bonds_;
+};
+
 template <int D>
-void run(const entrain::CaseSettings& s, const std::string& caseDir, double endTime, long stopAfter)
+void run(const entrain::CaseSettings& s, const std::string& caseDir, double endTime,
+         long stopAfter, double vtkInterval)
 {
     using Foam::endl;
     using Foam::Info;
@@ -72,13 +122,19 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
          << " of the stable limit " << format(limit).c_str() << " s, stiffness scale "
          << s.numerics.stiffnessScale << "); window " << endTime << " s" << endl;
 
+    VtkOutput<D> vtk(caseDir, vtkInterval);
     const Clock::time_point start = Clock::now();
     Clock::time_point lastReport = start;
     const long totalSteps = static_cast<long>(std::ceil(endTime / sim.timeStep() - 1e-9));
     bool stoppedEarly = false;
     for (long step = 0; step < totalSteps; ++step)
     {
+        if (step == 0)
+        {
+            vtk.maybeWrite(sim, drag, monitor, true); // the bed as the wind starts
+        }
         sim.step();
+        vtk.maybeWrite(sim, drag, monitor);
         if (monitor.check(sim) > 0 && stopAfter > 0 &&
             static_cast<long>(monitor.events().size()) >= stopAfter)
         {
@@ -98,6 +154,7 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
         }
     }
 
+    vtk.maybeWrite(sim, drag, monitor, true);
     entrain::RunFigures f;
     f.uStar = wind.uStar;
     f.simulatedTime = sim.time();
@@ -140,6 +197,7 @@ int main(int argc, char* argv[])
     argList::noParallel();
     argList::noFunctionObjects();
     argList::addOption("stopAfter", "N", "stop at the N-th take-off (0: run to endTime)");
+    argList::addBoolOption("noVTK", "write no VTK files for ParaView");
     argList args(argc, argv);
     if (!args.checkRootCase())
     {
@@ -170,15 +228,18 @@ int main(int argc, char* argv[])
                              << "window), got " << endTime << exit(FatalError);
     }
     const std::string caseDir = runTime.path();
+    // Grains and bonds are written for ParaView every writeInterval of simulated time [s].
+    const double vtkInterval =
+        args.found("noVTK") ? 0.0 : runTime.controlDict().getOrDefault<scalar>("writeInterval", 0);
     try
     {
         if (settings.dimension == 2)
         {
-            run<2>(settings, caseDir, endTime, stopAfter);
+            run<2>(settings, caseDir, endTime, stopAfter, vtkInterval);
         }
         else
         {
-            run<3>(settings, caseDir, endTime, stopAfter);
+            run<3>(settings, caseDir, endTime, stopAfter, vtkInterval);
         }
     }
     catch (const dem::InputError& error)

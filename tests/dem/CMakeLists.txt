@@ -8,6 +8,7 @@ add_executable(demTests
   TestParallelBond.C
   TestBed.C
   TestWind.C
+  TestVtk.C
   TestTimeStep.C
 )
 target_link_libraries(demTests PRIVATE dem GTest::gtest_main)
