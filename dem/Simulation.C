@@ -343,7 +343,11 @@ template <int D> void Simulation<D>::halfKickAndDrift()
         p.velocity[i] += h * p.inverseMass[i] * p.force[i];
         p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
         p.position[i] += dt_ * p.velocity[i];
-        maxMove2 = std::max(maxMove2, (p.position[i] - positionAtBuild_[i]).squaredNorm());
+        const double move2 = (p.position[i] - positionAtBuild_[i]).squaredNorm();
+        if (!(move2 <= maxMove2)) // also true for NaN, which then forces the check at rebuild
+        {
+            maxMove2 = move2;
+        }
     }
     maxDisplacement2_ = maxMove2;
 }
@@ -579,7 +583,7 @@ template <int D> void Simulation<D>::step()
         computeForces(false);
     }
     halfKickAndDrift();
-    if (4.0 * maxDisplacement2_ > skin_ * skin_) // a grain moved more than half the skin
+    if (!(4.0 * maxDisplacement2_ <= skin_ * skin_)) // moved more than half the skin, or NaN
     {
         rebuild();
     }

@@ -67,3 +67,25 @@ TYPED_TEST(TimeStep, AGrainAddedLaterIsCheckedBeforeTheNextStep)
     sim.addGrain(vec<D>(10 * diameter, 5 * diameter, 5 * diameter), 0.25 * radius, density);
     EXPECT_THROW(sim.step(), InputError); // the small grain lowers the limit
 }
+
+TYPED_TEST(TimeStep, ANonFiniteGrainStopsTheRunNamingIt)
+{
+    constexpr int D = TypeParam::value;
+    auto sim = pair<D>();
+    sim.setTimeStep(0.5 * sim.criticalTimeStep());
+    sim.run(10);
+    sim.particles().velocity[1][0] = std::nan("");
+    try
+    {
+        sim.run(5);
+        FAIL() << "a NaN velocity went unnoticed";
+    }
+    catch (const NumericalError& e)
+    {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("grain " + std::to_string(sim.particles().id[1])), std::string::npos)
+            << what;
+        EXPECT_NE(what.find("non-finite"), std::string::npos) << what;
+        EXPECT_LE(sim.steps(), 11); // caught at the step it appeared
+    }
+}
