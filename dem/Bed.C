@@ -30,7 +30,13 @@ void BedParameters::validate(const std::string& prefix) const
     requireInRange(prefix + "/cycles", cycles, 1, 100);
     requirePositive(prefix + "/calmSpeed", calmSpeed);
     requirePositive(prefix + "/settleStiffnessScale", settleStiffnessScale);
-    requireInRange(prefix + "/timeStepFactor", timeStepFactor, 1e-6, 1.0 + 1e-12);
+    if (!(timeStepFactor > 0.0 && timeStepFactor <= 1.0))
+    {
+        std::ostringstream msg;
+        msg << "must lie in (0, 1] (a fraction of the stable time step limit), got "
+            << timeStepFactor;
+        throw InputError(prefix + "/timeStepFactor", msg.str());
+    }
     requirePositive(prefix + "/maxSettleTime", maxSettleTime);
     requirePositive(prefix + "/checkTime", checkTime);
 }

@@ -51,8 +51,8 @@ const Keys bedKeys{"grains",
                    "quench",
                    "seed"};
 const Keys fluidKeys{"density", "kinematicViscosity"};
-const Keys windKeys{"uStar", "kappa", "roughness", "zeroPlaneDepth", "dragModel",
-                    "exposureInterval"};
+const Keys windKeys{"uStar",          "kappa",     "roughness",
+                    "zeroPlaneDepth", "dragModel", "exposureInterval"};
 const Keys couplingKeys{"mode"};
 const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin"};
 const Keys topKeys{"dimension", "particles", "contact",  "crust",   "bed",
@@ -379,7 +379,7 @@ void requireFraction(const std::string& key, double value)
     if (!(value > 0.0 && value <= 1.0))
     {
         std::ostringstream msg;
-        msg << "must lie in (0, 1], got " << value;
+        msg << "must lie in (0, 1] (a fraction of the stable time step limit), got " << value;
         throw dem::InputError(key, msg.str());
     }
 }
@@ -582,6 +582,16 @@ CaseSettings readCaseSettings(const Foam::dictionary& demProperties)
     top.check(
         [&]
         {
+            // The crust is the top crust/thickness diameters of the bed, whose surface lies at
+            // about bed/cutHeight diameters: a thicker crust would bond the whole bed silently.
+            if (c.crust.thickness > c.bed.cutHeight)
+            {
+                std::ostringstream msg;
+                msg << "must lie in [0, " << c.bed.cutHeight << "]: the crust cannot be thicker "
+                    << "than the bed (bed height bed/cutHeight = " << c.bed.cutHeight << " D), got "
+                    << c.crust.thickness;
+                throw dem::InputError("crust/thickness", msg.str());
+            }
             // installCrust bonds the pairs of the neighbour list closer than bondGap d; a skin
             // narrower than that gap would silently miss some of them.
             const double gap = c.crust.bondGap * c.particles.diameter;

@@ -16,8 +16,8 @@
 #include "DemDictionary.H"
 #include "Entrainment.H"
 #include "EntrainmentOutput.H"
-#include "VtkWriter.H"
 #include "TextOutput.H"
+#include "VtkWriter.H"
 
 #include "IOdictionary.H"
 #include "OSspecific.H"
@@ -84,8 +84,8 @@ private:
 };
 
 template <int D>
-void run(const entrain::CaseSettings& s, const std::string& caseDir, double endTime,
-         long stopAfter, double vtkInterval)
+void run(const entrain::CaseSettings& s, const std::string& caseDir, double endTime, long stopAfter,
+         double vtkInterval)
 {
     using Foam::endl;
     using Foam::Info;
@@ -224,8 +224,9 @@ int main(int argc, char* argv[])
     const double endTime = runTime.endTime().value();
     if (!(endTime > 0.0))
     {
-        FatalErrorInFunction << "endTime in system/controlDict must be > 0 (the observation "
-                             << "window), got " << endTime << exit(FatalError);
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "endTime in file " << runTime.controlDict().name().c_str()
+            << " must be > 0 (the observation window in s), got " << endTime << exit(FatalIOError);
     }
     const std::string caseDir = runTime.path();
     // Grains and bonds are written for ParaView every writeInterval of simulated time [s].
@@ -248,7 +249,9 @@ int main(int argc, char* argv[])
     }
     catch (const dem::BedFileError& error)
     {
-        FatalErrorInFunction << error.what() << exit(FatalError);
+        FatalErrorInFunction << error.what() << nl << "    Case settings: "
+                             << static_cast<const dictionary&>(demProperties).name().c_str()
+                             << exit(FatalError);
     }
     catch (const dem::NumericalError& error)
     {

@@ -33,3 +33,36 @@ foreach(_check IN LISTS _createBedTests)
     ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}"
     TIMEOUT 300)
 endforeach()
+
+# Bad input to entrainFoam and createBed, one test per row of docs/errors.md
+# (tests/foam/testEntrainFoamErrors): each breaks one thing in a copy of a tiny case whose bed the
+# fixture makeBed creates once, and asserts exit status 1, FOAM FATAL, the file, the key, what is
+# allowed, and that the case's earlier results (a sentinel summary.json, bed.dat) are unchanged.
+set(_errorsBedCase ${CMAKE_CURRENT_BINARY_DIR}/entrainFoamErrorsBed)
+set(_errorsCommand ${CMAKE_CURRENT_SOURCE_DIR}/testEntrainFoamErrors $<TARGET_FILE:createBed>
+                   $<TARGET_FILE:entrainFoam> ${PROJECT_SOURCE_DIR}/cases/sandBed ${_errorsBedCase})
+add_test(NAME foam.errors.makeBed COMMAND ${_errorsCommand} createBed makeBed)
+set_tests_properties(foam.errors.makeBed PROPERTIES
+  LABELS foam
+  ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}"
+  FIXTURES_SETUP entrainFoamErrorsBed
+  TIMEOUT 300)
+set(_errorsDictionary
+    missingKey misspeltKey misspeltModel wrongType negativeStiffness zeroStiffness
+    negativeDensity zeroDiameter dampingRatioOne negativeFriction timeStepAboveLimit
+    settleTimeStepAboveLimit crustTooThick notANumber infinity emptyBed corruptedBed otherDiameter)
+set(_errorsEntrainFoamOnly missingBed endTimeZero endTimeNegative stopAfterNegative twoWay)
+foreach(_tool createBed entrainFoam)
+  set(_checks ${_errorsDictionary})
+  if(_tool STREQUAL entrainFoam)
+    list(APPEND _checks ${_errorsEntrainFoamOnly})
+  endif()
+  foreach(_check IN LISTS _checks)
+    add_test(NAME foam.errors.${_tool}.${_check} COMMAND ${_errorsCommand} ${_tool} ${_check})
+    set_tests_properties(foam.errors.${_tool}.${_check} PROPERTIES
+      LABELS foam
+      ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}"
+      FIXTURES_REQUIRED entrainFoamErrorsBed
+      TIMEOUT 120)
+  endforeach()
+endforeach()
