@@ -90,9 +90,8 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim, const std::vector<b
             const double density = p.mass[i] / Particles<D>::sphereMass(p.radius[i], 1.0);
             relaxation_[i] = drag::relaxationTime(density, d, fluid_);
         }
-        lastUpdate_ = -1;
     }
-    if (lastUpdate_ < 0 || sim.steps() - lastUpdate_ >= interval_)
+    if (lastUpdate_ < 0 || exposed_.size() != p.size() || sim.steps() - lastUpdate_ >= interval_)
     {
         map_.compute(p, exposed_);
         lastUpdate_ = sim.steps();

@@ -66,6 +66,13 @@ public:
     void setWind(const LogLawWind& wind) { wind_ = wind; }
     const LogLawWind& wind() const { return wind_; }
     const std::vector<double>& exposedFraction() const { return exposed_; }
+    // The DEM step of the last exposure update, and a restart's way back to the same state.
+    long lastUpdate() const { return lastUpdate_; }
+    void restoreExposure(const std::vector<double>& fraction, long lastUpdate)
+    {
+        exposed_ = fraction;
+        lastUpdate_ = lastUpdate;
+    }
     // Total drag force [N] of the last step (for momentum checks).
     const Vec<D>& totalForce() const { return total_; }
 

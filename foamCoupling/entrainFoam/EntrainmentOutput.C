@@ -37,6 +37,45 @@ void writeTakeoffCsv(const std::string& path, const std::vector<dem::TakeoffEven
     replaceFile(path, s.str());
 }
 
+template <int D> std::vector<dem::TakeoffEvent<D>> readTakeoffCsv(const std::string& path)
+{
+    std::ifstream in(path);
+    std::string line;
+    if (!in || !std::getline(in, line) || line.rfind("time,id,group", 0) != 0)
+    {
+        throw std::runtime_error(path + ": missing or not a take-off table");
+    }
+    std::vector<dem::TakeoffEvent<D>> events;
+    while (std::getline(in, line))
+    {
+        std::istringstream row(line);
+        std::string cell;
+        std::vector<std::string> cells;
+        while (std::getline(row, cell, ','))
+        {
+            cells.push_back(cell);
+        }
+        if (cells.size() != 11)
+        {
+            throw std::runtime_error(path + ": malformed row '" + line + "'");
+        }
+        dem::TakeoffEvent<D> e;
+        e.time = std::stod(cells[0]);
+        e.id = std::stoll(cells[1]);
+        e.group = cells[2] == "crust" ? dem::Group::crust : dem::Group::sand;
+        for (int a = 0; a < D; ++a)
+        {
+            const int column = a < 2 ? a : 2; // x, y, z
+            e.position[a] = std::stod(cells[3 + column]);
+            e.velocity[a] = std::stod(cells[6 + column]);
+        }
+        e.speed = std::stod(cells[9]);
+        e.angleDeg = std::stod(cells[10]);
+        events.push_back(e);
+    }
+    return events;
+}
+
 template <int D>
 void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEvent<D>>& events,
                      const RunFigures& f)
@@ -77,6 +116,8 @@ void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEven
 
 template void writeTakeoffCsv(const std::string&, const std::vector<dem::TakeoffEvent<2>>&);
 template void writeTakeoffCsv(const std::string&, const std::vector<dem::TakeoffEvent<3>>&);
+template std::vector<dem::TakeoffEvent<2>> readTakeoffCsv(const std::string&);
+template std::vector<dem::TakeoffEvent<3>> readTakeoffCsv(const std::string&);
 template void writeRunSummary(const std::string&, const std::vector<dem::TakeoffEvent<2>>&,
                               const RunFigures&);
 template void writeRunSummary(const std::string&, const std::vector<dem::TakeoffEvent<3>>&,

@@ -29,6 +29,10 @@ struct RunFigures
 template <int D>
 void writeTakeoffCsv(const std::string& path, const std::vector<dem::TakeoffEvent<D>>& events);
 
+// Reads back a file written by writeTakeoffCsv (a restart's events so far); throws
+// std::runtime_error for a malformed file.
+template <int D> std::vector<dem::TakeoffEvent<D>> readTakeoffCsv(const std::string& path);
+
 template <int D>
 void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEvent<D>>& events,
                      const RunFigures& f);

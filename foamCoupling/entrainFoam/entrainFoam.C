@@ -7,7 +7,10 @@
 // usage: entrainFoam [-case DIR] [-stopAfter N] [-noVTK]
 //   -stopAfter N   stop at the N-th take-off (the threshold search needs only the first)
 //   -noVTK         no VTK/ output (otherwise grains and bonds every writeInterval of
-//                  system/controlDict, in seconds of simulated time, for ParaView)
+//                  system/controlDict, in seconds of simulated time, for ParaView) and no
+//                  restart state
+//   -restart       continue from restart/ (state, events so far), written with the VTK files;
+//                  the continued run repeats the uninterrupted one exactly
 //
 // coupling/mode prescribed is the paper's log-law wind; oneWay and twoWay (an OpenFOAM flow) are
 // recognised but not implemented yet, and stop with a message.
@@ -27,6 +30,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <string>
 
@@ -37,23 +42,30 @@ using entrain::Clock;
 using entrain::format;
 using entrain::secondsSince;
 
-// Grains and bonds for ParaView: VTK/particles_<k>.vtp, VTK/bonds_<k>.vtp and their .pvd series.
-template <int D> class VtkOutput
+// Written every writeInterval of simulated time (and at the start and the end): the grains and
+// bonds for ParaView (VTK/particles_<k>.vtp, VTK/bonds_<k>.vtp and their .pvd series) and the
+// state to restart from (restart/state.dat in the bed file format, restart/events.csv, and
+// restart/run.dat with the surface, the exposure map's state and the VTK series so far).
+template <int D> class Output
 {
 public:
-    VtkOutput(const std::string& caseDir, double interval)
-        : folder_(caseDir + "/VTK"), interval_(interval), grains_(folder_ + "/particles.pvd"),
-          bonds_(folder_ + "/bonds.pvd")
+    Output(const std::string& caseDir, double interval, const entrain::CaseSettings& s)
+        : vtkFolder_(caseDir + "/VTK"), restartFolder_(caseDir + "/restart"), interval_(interval),
+          settings_(s), grains_(vtkFolder_ + "/particles.pvd"), bonds_(vtkFolder_ + "/bonds.pvd")
     {
         if (interval_ > 0.0)
         {
-            Foam::mkDir(folder_);
+            Foam::mkDir(vtkFolder_);
+            Foam::mkDir(restartFolder_);
         }
     }
+
+    bool enabled() const { return interval_ > 0.0; }
+
     // Writes when the time has reached the next write time, or when forced (the start and the
     // end of the run) unless this time is written already.
-    void maybeWrite(const dem::Simulation<D>& sim, const dem::WindDrag<D>& drag,
-                    const dem::EntrainmentMonitor<D>& monitor, bool force = false)
+    void maybeWrite(dem::Simulation<D>& sim, const dem::WindDrag<D>& drag,
+                    const dem::EntrainmentMonitor<D>& monitor, double zeroPlane, bool force = false)
     {
         const bool due = sim.time() >= next_ - 1e-12;
         const bool written = count_ > 0 && sim.time() <= lastTime_;
@@ -63,29 +75,98 @@ public:
         }
         lastTime_ = sim.time();
         const std::string k = std::to_string(count_++);
-        dem::writeGrainsVtp(folder_ + "/particles_" + k + ".vtp", sim, drag.exposedFraction(),
+        dem::writeGrainsVtp(vtkFolder_ + "/particles_" + k + ".vtp", sim, drag.exposedFraction(),
                             monitor.entrained());
-        dem::writeBondsVtp(folder_ + "/bonds_" + k + ".vtp", sim);
+        dem::writeBondsVtp(vtkFolder_ + "/bonds_" + k + ".vtp", sim);
         grains_.add(sim.time(), "particles_" + k + ".vtp");
         bonds_.add(sim.time(), "bonds_" + k + ".vtp");
         while (next_ <= sim.time() + 1e-12)
         {
             next_ += interval_;
         }
+        writeRestart(sim, drag, monitor, zeroPlane);
     }
 
+    // Reads the restart state into sim, drag and monitor; returns the zero plane.
+    double restore(dem::Simulation<D>& sim, dem::WindDrag<D>& drag,
+                   dem::EntrainmentMonitor<D>& monitor, double& surface)
+    {
+        std::ifstream in(restartFolder_ + "/run.dat");
+        std::string tag;
+        double zeroPlane = 0.0;
+        long lastUpdate = 0, exposed = 0, series = 0;
+        in >> tag >> surface >> zeroPlane >> lastUpdate >> next_ >> exposed;
+        if (!in || tag != "entrainFoamRestart1")
+        {
+            throw dem::BedFileError(restartFolder_ + "/run.dat",
+                                    "is missing or not a restart file");
+        }
+        std::vector<double> fraction(exposed);
+        for (double& f : fraction)
+        {
+            in >> f;
+        }
+        in >> series;
+        for (long e = 0; e < series && in; ++e)
+        {
+            double t;
+            std::string g, b;
+            in >> t >> g >> b;
+            grains_.add(t, g);
+            bonds_.add(t, b);
+        }
+        if (!in)
+        {
+            throw dem::BedFileError(restartFolder_ + "/run.dat", "is truncated");
+        }
+        count_ = series;
+        lastTime_ = sim.time();
+        drag.restoreExposure(fraction, lastUpdate);
+        monitor = dem::EntrainmentMonitor<D>(surface);
+        monitor.restore(sim, entrain::readTakeoffCsv<D>(restartFolder_ + "/events.csv"));
+        return zeroPlane;
+    }
+
+    std::string statePath() const { return restartFolder_ + "/state.dat"; }
+
 private:
-    std::string folder_;
+    std::string vtkFolder_, restartFolder_;
     double interval_;
+    const entrain::CaseSettings& settings_;
     double next_ = 0.0;
     double lastTime_ = 0.0;
     long count_ = 0;
     dem::PvdSeries grains_, bonds_;
+
+    void writeRestart(dem::Simulation<D>& sim, const dem::WindDrag<D>& drag,
+                      const dem::EntrainmentMonitor<D>& monitor, double zeroPlane)
+    {
+        // A list rebuilt here is rebuilt the same way when the state is read back, so that
+        // the continued run repeats this one exactly (dem::Simulation::restoreState).
+        sim.refreshNeighbours();
+        dem::writeBed(statePath(), sim, entrain::bedFileInfo(settings_));
+        entrain::writeTakeoffCsv<D>(restartFolder_ + "/events.csv", monitor.events());
+        std::ostringstream os;
+        os << std::setprecision(17) << "entrainFoamRestart1 " << monitor.surfaceHeight() << ' '
+           << zeroPlane << ' ' << drag.lastUpdate() << ' ' << next_ << ' '
+           << drag.exposedFraction().size() << '\n';
+        for (double f : drag.exposedFraction())
+        {
+            os << f << '\n';
+        }
+        os << grains_.entries().size() << '\n';
+        for (std::size_t e = 0; e < grains_.entries().size(); ++e)
+        {
+            os << grains_.entries()[e].first << ' ' << grains_.entries()[e].second << ' '
+               << bonds_.entries()[e].second << '\n';
+        }
+        entrain::replaceFile(restartFolder_ + "/run.dat", os.str());
+    }
 };
 
 template <int D>
 void run(const entrain::CaseSettings& s, const std::string& caseDir, double endTime, long stopAfter,
-         double vtkInterval)
+         double vtkInterval, bool restart)
 {
     using Foam::endl;
     using Foam::Info;
@@ -95,8 +176,17 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
         throw dem::BedFileError(bedPath, "does not exist: run createBed first (the case's "
                                          "Allrun does)");
     }
-    dem::Simulation<D> sim = entrain::loadSandBed<D>(bedPath, s);
-    const dem::BedSummary bed = entrain::installCaseCrust(sim, s);
+    Output<D> output(caseDir, vtkInterval, s);
+    if (restart && !Foam::isFile(output.statePath()))
+    {
+        throw dem::BedFileError(output.statePath(), "does not exist: nothing to restart from "
+                                                    "(a run writes it every writeInterval)");
+    }
+    dem::Simulation<D> sim =
+        restart ? dem::readBed<D>(output.statePath(), s.contact, entrain::engineSettings<D>(s))
+                : entrain::loadSandBed<D>(bedPath, s);
+    dem::BedSummary bed = restart ? dem::summarise(sim, s.particles.diameter, s.wind.zeroPlaneDepth)
+                                  : entrain::installCaseCrust(sim, s);
     Info << "Bed: " << bed.grains << " grains, surface " << format(bed.surfaceHeight).c_str()
          << " m, zero plane " << format(bed.zeroPlane).c_str() << " m";
     if (bed.bonds > 0)
@@ -107,34 +197,46 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
     }
     Info << endl;
 
-    const dem::LogLawWind wind{s.wind.uStar, s.wind.kappa, s.roughnessLength(), bed.zeroPlane};
+    dem::LogLawWind wind{s.wind.uStar, s.wind.kappa, s.roughnessLength(), bed.zeroPlane};
     const dem::FluidProperties fluid{s.fluid.density, s.fluid.kinematicViscosity};
     dem::WindDrag<D> drag(wind, fluid, 0.1 * s.smallestDiameter(), s.wind.exposureInterval,
                           sim.box());
     dem::EntrainmentMonitor<D> monitor(bed.surfaceHeight);
+    if (restart)
+    {
+        // The surface and zero plane of the run's start, not of the bed as it is now.
+        bed.zeroPlane = output.restore(sim, drag, monitor, bed.surfaceHeight);
+        wind.zeroPlane = bed.zeroPlane;
+        drag.setWind(wind);
+        Info << "Restarting at t = " << format(sim.time()).c_str() << " s (step " << sim.steps()
+             << ") with " << monitor.events().size() << " grains entrained so far" << endl;
+    }
     sim.addForceHook([&](dem::Simulation<D>& sm) { drag.apply(sm, &monitor.entrained()); });
 
     const double limit = sim.criticalTimeStep();
     sim.setTimeStep(s.numerics.timeStepFactor * limit);
-    sim.setTime(0.0, 0); // the wind starts at t = 0
+    if (!restart)
+    {
+        sim.setTime(0.0, 0); // the wind starts at t = 0
+    }
     Info << "Wind: log law, u* = " << wind.uStar << " m/s, z0 = " << format(wind.roughness).c_str()
          << " m; DEM step " << format(sim.timeStep()).c_str() << " s (" << s.numerics.timeStepFactor
          << " of the stable limit " << format(limit).c_str() << " s, stiffness scale "
          << s.numerics.stiffnessScale << "); window " << endTime << " s" << endl;
 
-    VtkOutput<D> vtk(caseDir, vtkInterval);
     const Clock::time_point start = Clock::now();
     Clock::time_point lastReport = start;
     const long totalSteps = static_cast<long>(std::ceil(endTime / sim.timeStep() - 1e-9));
     bool stoppedEarly = false;
-    for (long step = 0; step < totalSteps; ++step)
+    const long firstStep = sim.steps();
+    for (long step = firstStep; step < totalSteps; ++step)
     {
         if (step == 0)
         {
-            vtk.maybeWrite(sim, drag, monitor, true); // the bed as the wind starts
+            output.maybeWrite(sim, drag, monitor, bed.zeroPlane, true); // as the wind starts
         }
         sim.step();
-        vtk.maybeWrite(sim, drag, monitor);
+        output.maybeWrite(sim, drag, monitor, bed.zeroPlane);
         if (monitor.check(sim) > 0 && stopAfter > 0 &&
             static_cast<long>(monitor.events().size()) >= stopAfter)
         {
@@ -150,11 +252,11 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
                  << " %), ETA " << format(wall / done * (1 - done), 3).c_str() << " s, airborne "
                  << monitor.airborne(sim) << ", entrained " << monitor.events().size()
                  << ", bonds broken " << sim.bondsBroken() << ", "
-                 << format(sim.steps() / wall, 3).c_str() << " steps/s" << endl;
+                 << format((sim.steps() - firstStep) / wall, 3).c_str() << " steps/s" << endl;
         }
     }
 
-    vtk.maybeWrite(sim, drag, monitor, true);
+    output.maybeWrite(sim, drag, monitor, bed.zeroPlane, true);
     entrain::RunFigures f;
     f.uStar = wind.uStar;
     f.simulatedTime = sim.time();
@@ -180,8 +282,9 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
         Info << ", response time " << format(monitor.events().front().time).c_str() << " s";
     }
     Info << ", bonds broken " << sim.bondsBroken() << "; wall time "
-         << format(f.wallTime, 3).c_str() << " s (" << format(sim.steps() / f.wallTime, 3).c_str()
-         << " steps/s, " << format(sim.steps() * double(bed.grains) / f.wallTime, 3).c_str()
+         << format(f.wallTime, 3).c_str() << " s ("
+         << format((sim.steps() - firstStep) / f.wallTime, 3).c_str() << " steps/s, "
+         << format((sim.steps() - firstStep) * double(bed.grains) / f.wallTime, 3).c_str()
          << " particle-steps/s)" << endl
          << "Wrote " << out.c_str() << "/takeoff.csv and summary.json" << endl;
 }
@@ -197,7 +300,8 @@ int main(int argc, char* argv[])
     argList::noParallel();
     argList::noFunctionObjects();
     argList::addOption("stopAfter", "N", "stop at the N-th take-off (0: run to endTime)");
-    argList::addBoolOption("noVTK", "write no VTK files for ParaView");
+    argList::addBoolOption("noVTK", "write no VTK files for ParaView (and no restart state)");
+    argList::addBoolOption("restart", "continue from restart/ (written every writeInterval)");
     argList args(argc, argv);
     if (!args.checkRootCase())
     {
@@ -236,11 +340,11 @@ int main(int argc, char* argv[])
     {
         if (settings.dimension == 2)
         {
-            run<2>(settings, caseDir, endTime, stopAfter, vtkInterval);
+            run<2>(settings, caseDir, endTime, stopAfter, vtkInterval, args.found("restart"));
         }
         else
         {
-            run<3>(settings, caseDir, endTime, stopAfter, vtkInterval);
+            run<3>(settings, caseDir, endTime, stopAfter, vtkInterval, args.found("restart"));
         }
     }
     catch (const dem::InputError& error)

@@ -5,3 +5,5 @@ set_tests_properties(case.sandBed.smoke PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME case.diameterSweep.table
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testDiameterSweepTable ${CMAKE_SOURCE_DIR})
 set_tests_properties(case.diameterSweep.table PROPERTIES LABELS case)
+add_test(NAME case.sandBed.restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testRestart ${CMAKE_SOURCE_DIR})
+set_tests_properties(case.sandBed.restart PROPERTIES LABELS case TIMEOUT 600)
