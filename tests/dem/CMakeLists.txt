@@ -9,6 +9,7 @@ add_executable(demTests
   TestBed.C
   TestWind.C
   TestVtk.C
+  TestImpact.C
   TestTimeStep.C
 )
 target_link_libraries(demTests PRIVATE dem GTest::gtest_main)
