@@ -362,7 +362,14 @@ int main(int argc, char* argv[])
         FatalErrorInFunction << "The run became unstable: " << error.what() << nl
                              << "    A smaller numerics/timeStepFactor in "
                              << static_cast<const dictionary&>(demProperties).name().c_str()
-                             << " gives a stable run" << exit(FatalError);
+                             << " gives a stable run";
+        const std::string lastGood = caseDir + "/restart/state.dat";
+        if (isFile(lastGood))
+        {
+            FatalError << nl << "    The last good state (the last writeInterval) is "
+                       << lastGood.c_str() << " (entrainFoam -restart continues from it)";
+        }
+        FatalError << exit(FatalError);
     }
     catch (const std::exception& error)
     {
