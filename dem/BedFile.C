@@ -1,6 +1,8 @@
 // Binary bed file: little-endian doubles and integers in a fixed order, FNV-1a checksum at the end.
 #include "BedFile.H"
 
+#include "ReplaceFile.H"
+
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -244,19 +246,15 @@ void writeBed(const std::string& path, const Simulation<D>& sim, const BedFileIn
     w.put(bp.shearStrengthMin);
     w.put(bp.shearStrengthMax);
     const std::uint64_t sum = fnv1a(w.data().data(), w.data().size());
-    const std::string temporary = path + ".writing";
+    std::string content(w.data().begin(), w.data().end());
+    content.append(reinterpret_cast<const char*>(&sum), sizeof(sum));
+    try
     {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out.write(w.data().data(), static_cast<std::streamsize>(w.data().size()));
-        out.write(reinterpret_cast<const char*>(&sum), sizeof(sum));
-        if (!out)
-        {
-            throw BedFileError(temporary, "could not be written");
-        }
+        replaceFile(path, content, true);
     }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    catch (const std::runtime_error& e)
     {
-        throw BedFileError(path, "could not be renamed from " + temporary);
+        throw BedFileError(path, e.what());
     }
 }
 

@@ -1,6 +1,8 @@
 // ASCII VTK XML PolyData writers and the .pvd series file.
 #include "VtkWriter.H"
 
+#include "ReplaceFile.H"
+
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -12,23 +14,6 @@ namespace dem
 
 namespace
 {
-void replaceFile(const std::string& path, const std::string& content)
-{
-    const std::string temporary = path + ".writing";
-    {
-        std::ofstream out(temporary, std::ios::trunc);
-        out << content;
-        if (!out)
-        {
-            throw std::runtime_error(temporary + ": could not be written");
-        }
-    }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0)
-    {
-        throw std::runtime_error(path + ": could not be renamed from " + temporary);
-    }
-}
-
 template <int D> void put3(std::ostream& os, const Vec<D>& v)
 {
     os << v[0] << ' ' << v[1] << ' ' << (D == 3 ? v[D - 1] : 0.0) << '\n';
@@ -173,8 +158,7 @@ template <int D> void writeBondsVtp(const std::string& path, const Simulation<D>
     tau << std::setprecision(9);
     for (const Bond<D>* b : intact)
     {
-        const Vec<D> nrm =
-            sim.box().minimumImage(p.position[b->i], p.position[b->j]).normalized();
+        const Vec<D> nrm = sim.box().minimumImage(p.position[b->i], p.position[b->j]).normalized();
         put3<D>(force, Vec<D>(b->normalForce * nrm + b->shearForce));
         double bending = 0.0, twist = 0.0;
         if constexpr (D == 2)
@@ -188,8 +172,7 @@ template <int D> void writeBondsVtp(const std::string& path, const Simulation<D>
         }
         sigma << bond::tensileStress(b->normalForce, bending, b->radius) / b->normalStrength
               << '\n';
-        tau << bond::shearStress(b->shearForce.norm(), twist, b->radius) / b->shearStrength
-            << '\n';
+        tau << bond::shearStress(b->shearForce.norm(), twist, b->radius) / b->shearStrength << '\n';
     }
     os << "<DataArray type=\"Float64\" Name=\"force\" NumberOfComponents=\"3\" format=\"ascii\">\n"
        << force.str() << "</DataArray>\n"

@@ -3,6 +3,8 @@
 // progress lines.
 #pragma once
 
+#include "ReplaceFile.H"
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -27,22 +29,7 @@ inline std::string jsonNumber(double value)
 }
 
 // Writes content to path + ".writing" and renames it to path; throws std::runtime_error.
-inline void replaceFile(const std::string& path, const std::string& content)
-{
-    const std::string temporary = path + ".writing";
-    {
-        std::ofstream out(temporary, std::ios::trunc);
-        out << content;
-        if (!out)
-        {
-            throw std::runtime_error(temporary + ": could not be written");
-        }
-    }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0)
-    {
-        throw std::runtime_error(path + ": could not be renamed from " + temporary);
-    }
-}
+using dem::replaceFile;
 
 using Clock = std::chrono::steady_clock;
 
