@@ -279,17 +279,28 @@ BedSummary summarise(const Simulation<D>& sim, double nominalDiameter, double ze
     const auto& p = sim.particles();
     BedSummary s;
     s.grains = static_cast<long>(p.size());
-    const auto surface = surfaceGrains(sim, nominalDiameter);
-    double top = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    ExposureMap<D> map(sim.box(), 0.1 * nominalDiameter);
+    std::vector<double> fraction;
+    map.compute(p, fraction);
+    for (double f : fraction)
     {
-        if (surface[i])
+        s.surfaceGrains += f > 0.0;
+    }
+    // The surface height is the plan average of the top of the grain seen from above: each
+    // column of the height map contributes the top (y + r) of the grain that owns it. A grain
+    // of a lower layer glimpsed through a gap owns few columns and weighs little; in 3D, where
+    // such glimpses are common, an unweighted mean over the surface grains sits 0.8 d low.
+    double top = 0.0;
+    long owned = 0;
+    for (int owner : map.owners())
+    {
+        if (owner >= 0)
         {
-            top += p.position[i][verticalAxis] + p.radius[i];
-            ++s.surfaceGrains;
+            top += p.position[owner][verticalAxis] + p.radius[owner];
+            ++owned;
         }
     }
-    s.surfaceHeight = s.surfaceGrains > 0 ? top / s.surfaceGrains : 0.0;
+    s.surfaceHeight = owned > 0 ? top / owned : 0.0;
     s.zeroPlane = s.surfaceHeight - zeroPlaneDepth * nominalDiameter;
     double solid = 0.0;
     for (double r : p.radius)

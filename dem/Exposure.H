@@ -25,6 +25,9 @@ public:
 
     double columnWidth() const { return width_; }
 
+    // After compute: the grain owning each column (-1 where no grain lies under the column).
+    const std::vector<int>& owners() const { return owner_; }
+
 private:
     Box<D> box_;
     double width_;

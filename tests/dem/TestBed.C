@@ -70,6 +70,28 @@ TEST(Bed, NarrowPaperBedIsCalmAndDense)
     }
 }
 
+TEST(Bed, Small3DBedIsARandomSpherePackingWithItsSurfaceAtTheCut)
+{
+    // 8 d x 8 d of floor, 900 grains placed 60 d high (twice what the cut keeps), cut at 6 d: a shallow bed whose
+    // porosity must lie within that of random packings of spheres, 0.36 (close) to 0.44 (loose),
+    // and whose plan-weighted surface sits within half a diameter of the cut.
+    BedParameters b;
+    b.length = 8;
+    b.width = 8;
+    b.height = 60;
+    b.cutHeight = 6;
+    b.grains = 900;
+    const auto sim = BedBuilder<3>(GrainParameters{}, b, ContactParameters{}, 1.0).create();
+    const BedSummary s = summarise(sim, diameter, 1.0);
+    std::cout << "3D bed: " << s.grains << " grains, porosity " << s.porosity << ", coordination "
+              << s.coordination << ", surface " << s.surfaceHeight / diameter << " d\n";
+    EXPECT_LE(s.maxSpeed, b.calmSpeed);
+    EXPECT_GT(s.porosity, 0.36);
+    EXPECT_LT(s.porosity, 0.44);
+    EXPECT_NEAR(s.surfaceHeight / diameter, b.cutHeight, 0.5);
+    EXPECT_GT(s.coordination, 4.0);
+}
+
 TEST(Bed, ZeroPlaneIsTheSurfaceMinusPDiameters)
 {
     // A row of touching grains on the floor: every grain is a surface grain, its top at d.
@@ -86,6 +108,28 @@ TEST(Bed, ZeroPlaneIsTheSurfaceMinusPDiameters)
         EXPECT_NEAR(s.surfaceHeight / diameter, 1.0, 1e-12);
         EXPECT_NEAR(s.zeroPlane / diameter, 1.0 - p, 1e-12);
     }
+}
+
+TEST(Bed, SurfaceHeightIsThePlanAverageOfTheVisibleTops)
+{
+    // A row of touching grains on the floor (tops at d) under a row of grains every 2 d (tops
+    // at 3 d), each upper grain over the contact of two floor grains: the upper grains cover
+    // half the plan and the floor grains, each half hidden, the other half, so the surface is
+    // at 2 d. An unweighted mean of the 30 visible grains would give 5/3 d.
+    Simulation<2> sim(box<2>(20 * diameter, 20 * diameter), ContactParameters{});
+    for (int k = 0; k < 20; ++k)
+    {
+        sim.addGrain(vec<2>((k + 0.5) * diameter, radius), radius, density);
+    }
+    for (int k = 0; k < 20; k += 2)
+    {
+        sim.addGrain(vec<2>((k + 1.0) * diameter, 2.5 * diameter), radius, density);
+    }
+    sim.refreshNeighbours();
+    const BedSummary s = summarise(sim, diameter, 1.0);
+    EXPECT_EQ(s.surfaceGrains, 30);
+    EXPECT_NEAR(s.surfaceHeight / diameter, 2.0, 1e-12);
+    EXPECT_NEAR(s.zeroPlane / diameter, 1.0, 1e-12);
 }
 
 TEST(Bed, CrustIsTheTopCTDiametersWithBondsBetweenTouchingCrustGrains)
