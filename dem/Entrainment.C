@@ -97,14 +97,18 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim, const std::vector<b
         lastUpdate_ = sim.steps();
     }
     total_.setZero();
+    if (fluidVelocity_)
+    {
+        applyFluid(sim, entrained);
+        return;
+    }
     if (wind_.uStar <= 0.0)
     {
         return;
     }
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        const bool flying = entrained && i < entrained->size() && (*entrained)[i];
-        if (!(exposed_[i] > 0.0) && !flying)
+        if (!feelsWind(i, entrained))
         {
             continue;
         }
@@ -114,6 +118,28 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim, const std::vector<b
                                      fluid_.kinematicViscosity, slip);
         p.force[i] += f;
         total_ += f;
+    }
+}
+
+template <int D>
+void WindDrag<D>::applyFluid(Simulation<D>& sim, const std::vector<bool>* entrained)
+{
+    auto& p = sim.particles();
+    const std::vector<Vec<D>>& u = *fluidVelocity_;
+    impulse_.resize(p.size(), Vec<D>::Zero());
+    const double dt = sim.timeStep();
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (!feelsWind(i, entrained))
+        {
+            continue;
+        }
+        const Vec<D> slip = (i < u.size() ? u[i] : Vec<D>::Zero()) - p.velocity[i];
+        const Vec<D> f = drag::force(p.mass[i], 2.0 * p.radius[i], relaxation_[i],
+                                     fluid_.kinematicViscosity, slip);
+        p.force[i] += f;
+        total_ += f;
+        impulse_[i] += f * dt;
     }
 }
 

@@ -1,7 +1,8 @@
 // Wind drag on the exposed grains and the measurement of entrainment (DESIGN §4).
-//   WindDrag           a force hook: log-law wind at each exposed grain's centre, Schiller–Naumann
-//                      drag; exposure recomputed from a height map every exposureInterval steps;
-//                      a grain that has been entrained is always exposed.
+//   WindDrag           a force hook: log-law wind (or a flow solver's velocity) at each exposed
+//                      grain's centre, Schiller–Naumann drag; exposure recomputed from a height
+//                      map every exposureInterval steps; a grain that has been entrained is
+//                      always exposed.
 //   EntrainmentMonitor records each grain once, at the step its bottom (y - r) first rises above
 //                      the bed surface: time, id, group, position, velocity, take-off speed
 //                      sqrt(u^2 + w^2) and angle atan2(w, u).
@@ -11,6 +12,7 @@
 #include "Simulation.H"
 #include "Wind.H"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -76,7 +78,27 @@ public:
     // Total drag force [N] of the last step (for momentum checks).
     const Vec<D>& totalForce() const { return total_; }
 
+    // Coupled modes: the fluid velocity [m/s] at each grain's centre, set by the flow solver
+    // before the DEM sub-steps of a fluid step, replaces the log law (nullptr: the log law).
+    // While it is set, the drag impulse of every step (force times time step) is summed per
+    // grain, so that the flow can take back exactly what the grains received.
+    void setFluidVelocity(const std::vector<Vec<D>>* velocity) { fluidVelocity_ = velocity; }
+    // [N s] drag impulse of each grain since the last clearImpulses.
+    const std::vector<Vec<D>>& impulses() const { return impulse_; }
+    void clearImpulses() { std::fill(impulse_.begin(), impulse_.end(), Vec<D>::Zero()); }
+    // The grains that feel the wind: exposed, or entrained (flying) ones.
+    bool feelsWind(std::size_t i, const std::vector<bool>* entrained) const
+    {
+        return (i < exposed_.size() && exposed_[i] > 0.0) ||
+               (entrained && i < entrained->size() && (*entrained)[i]);
+    }
+    // [s] the drag relaxation time of grain i (Stokes, eq. 2), known after the first apply.
+    double relaxationTime(std::size_t i) const { return relaxation_[i]; }
+    const FluidProperties& fluid() const { return fluid_; }
+
 private:
+    void applyFluid(Simulation<D>& sim, const std::vector<bool>* entrained);
+
     LogLawWind wind_;
     FluidProperties fluid_;
     ExposureMap<D> map_;
@@ -85,6 +107,8 @@ private:
     std::vector<double> exposed_;
     std::vector<double> relaxation_; // [s] per grain
     Vec<D> total_ = Vec<D>::Zero();
+    const std::vector<Vec<D>>* fluidVelocity_ = nullptr;
+    std::vector<Vec<D>> impulse_;
 };
 
 } // namespace dem

@@ -207,6 +207,36 @@ template dem::Simulation<2> loadSandBed<2>(const std::string&, const CaseSetting
 template dem::Simulation<3> loadSandBed<3>(const std::string&, const CaseSettings&);
 template dem::BedSummary installCaseCrust<2>(dem::Simulation<2>&, const CaseSettings&);
 template dem::BedSummary installCaseCrust<3>(dem::Simulation<3>&, const CaseSettings&);
+template <int D>
+void writeBedGeometry(const std::string& path, const dem::BedSummary& summary, const CaseSettings& s,
+                      const dem::Simulation<D>& sim)
+{
+    const double d = s.particles.diameter;
+    std::ostringstream os;
+    os << std::setprecision(12)
+       << "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n"
+       << "    object bedGeometry;\n}\n"
+       << "// The bed's extent [m], written by createBed for system/blockMeshDict.\n"
+       << "length     " << sim.box().length[0] << ";\n"
+       << "width      " << (D == 3 ? sim.box().length[dem::spanwiseAxis] : d) << ";\n"
+       << "zeroPlane  " << summary.zeroPlane << ";\n"
+       << "top        " << sim.box().length[dem::verticalAxis] << ";\n"
+       << "diameter   " << d << ";\n"
+       << "roughness  " << s.roughnessLength() << ";\n";
+    try
+    {
+        replaceFile(path, os.str());
+    }
+    catch (const std::runtime_error& e)
+    {
+        throw dem::BedFileError(path, e.what());
+    }
+}
+
+template void writeBedGeometry<2>(const std::string&, const dem::BedSummary&, const CaseSettings&,
+                                  const dem::Simulation<2>&);
+template void writeBedGeometry<3>(const std::string&, const dem::BedSummary&, const CaseSettings&,
+                                  const dem::Simulation<3>&);
 template void writeBedSummary<2>(const std::string&, const dem::BedSummary&, const CaseSettings&,
                                  const dem::Simulation<2>&);
 template void writeBedSummary<3>(const std::string&, const dem::BedSummary&, const CaseSettings&,

@@ -53,6 +53,14 @@ template <int D>
 void writeBedSummary(const std::string& path, const dem::BedSummary& summary, const CaseSettings& s,
                      const dem::Simulation<D>& sim);
 
+// Writes constant/bedGeometry, the bed's extent as an OpenFOAM dictionary that a coupled case's
+// system/blockMeshDict includes to make the wind's channel: length (x), width (z: the 3D bed's
+// spanwise length, or one diameter, the monolayer's depth, in 2D), zeroPlane (y0, the bed wall),
+// top (the box's height), diameter and roughness (z0), all in m.
+template <int D>
+void writeBedGeometry(const std::string& path, const dem::BedSummary& summary, const CaseSettings& s,
+                      const dem::Simulation<D>& sim);
+
 // The creationTime of an earlier bedSummary.json written by writeBedSummary; NaN if there is none.
 double previousCreationTime(const std::string& path);
 

@@ -12,12 +12,13 @@ target_compile_options(foamReadDict PRIVATE ${ENTRAIN_CXX_WARNINGS})
 
 # --- coupling library --------------------------------------------------------------------------
 # CaseSettings (plain structs), DemDictionary (constant/demProperties -> CaseSettings, strictly) and
-# BedSetup (settings -> sand bed, crust, bedSummary.json), shared by createBed and entrainFoam.
-# To come: fluid<->particle exchange (interpolation of U at the grains, the semi-implicit drag
-# source), with OpenFOAM::finiteVolume / OpenFOAM::fvOptions.
-add_library(foamCoupling CaseSettings.C DemDictionary.C BedSetup.C)
+# BedSetup (settings -> sand bed, crust, bedSummary.json), shared by createBed and entrainFoam;
+# WindFlow (the PIMPLE solver of the wind) and GrainFlowExchange (velocity at the grains, the
+# drag's reaction in the cells) for the coupled modes.
+add_library(foamCoupling CaseSettings.C DemDictionary.C BedSetup.C WindFlow.C GrainFlowExchange.C)
 target_include_directories(foamCoupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(foamCoupling PUBLIC dem OpenFOAM::OpenFOAM)
+target_link_libraries(foamCoupling PUBLIC dem OpenFOAM::OpenFOAM OpenFOAM::finiteVolume
+                      OpenFOAM::meshTools OpenFOAM::fvOptions OpenFOAM::turbulence)
 target_compile_options(foamCoupling PRIVATE ${ENTRAIN_CXX_WARNINGS})
 set_target_properties(foamCoupling PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -28,8 +29,7 @@ target_link_libraries(createBed PRIVATE foamCoupling)
 target_compile_options(createBed PRIVATE ${ENTRAIN_CXX_WARNINGS})
 
 # --- entrainFoam --------------------------------------------------------------------------------
-# The solver: prescribed log-law wind now; the coupled modes (our own incompressible PIMPLE
-# solver, DESIGN §5) will add OpenFOAM::finiteVolume, OpenFOAM::turbulence, OpenFOAM::fvOptions.
+# The solver: prescribed log-law wind, or the coupled modes (WindFlow, DESIGN §5).
 add_executable(entrainFoam entrainFoam/entrainFoam.C entrainFoam/EntrainmentOutput.C)
 target_include_directories(entrainFoam PRIVATE entrainFoam)
 target_link_libraries(entrainFoam PRIVATE foamCoupling)

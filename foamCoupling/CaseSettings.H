@@ -15,7 +15,8 @@
 //   fluid { density; kinematicViscosity; }                                      kg/m^3, m^2/s
 //   wind { uStar; kappa; roughness; zeroPlaneDepth; dragModel schillerNaumann;
 //          exposureInterval; }    m/s, -, [d], [d], -, DEM steps
-//   coupling { mode prescribed|oneWay|twoWay; }
+//   coupling { mode prescribed|oneWay|twoWay; }   the other keys only with oneWay/twoWay:
+//            { interval; spinUpTime; initialFlow logLaw|fields; }       DEM steps, s, -
 //   numerics { stiffnessScale; timeStepFactor; skin; }                          -, -, [d]
 #pragma once
 
@@ -56,6 +57,17 @@ enum class CouplingMode
     twoWay      // and the grains' drag returns to the fluid
 };
 
+// The coupled modes' settings (DESIGN §5; docs/coupling.md).
+struct CouplingSettings
+{
+    CouplingMode mode = CouplingMode::prescribed;
+    int interval = 0;          // [DEM steps] per fluid step; 0: from the two time steps
+    double spinUpTime = 0.0;   // [s] the flow alone, grains held, before they are released
+    bool logLawStart = true;   // initialFlow logLaw: start the flow from the log law
+    bool coupled() const { return mode != CouplingMode::prescribed; }
+    bool twoWay() const { return mode == CouplingMode::twoWay; }
+};
+
 struct NumericsSettings
 {
     double stiffnessScale = 1.0; // [-] kn and ks multiplied by this (a speed knob)
@@ -73,7 +85,7 @@ struct CaseSettings
     dem::BedParameters bed;
     FluidSettings fluid;
     WindSettings wind;
-    CouplingMode coupling = CouplingMode::prescribed;
+    CouplingSettings coupling;
     NumericsSettings numerics;
 
     // [m] the smallest diameter of the spread, d (1 - spread/2)

@@ -53,7 +53,7 @@ const Keys bedKeys{"grains",
 const Keys fluidKeys{"density", "kinematicViscosity"};
 const Keys windKeys{"uStar",          "kappa",     "roughness",
                     "zeroPlaneDepth", "dragModel", "exposureInterval"};
-const Keys couplingKeys{"mode"};
+const Keys couplingKeys{"mode", "interval", "spinUpTime", "initialFlow"};
 const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin"};
 const Keys topKeys{"dimension", "particles", "contact",  "crust",   "bed",
                    "fluid",     "wind",      "coupling", "numerics"};
@@ -537,7 +537,7 @@ WindSettings readWindSettings(const Foam::dictionary& wind)
     return w;
 }
 
-CouplingMode readCouplingMode(const Foam::dictionary& coupling)
+CouplingSettings readCouplingSettings(const Foam::dictionary& coupling)
 {
     const Section s(coupling, couplingKeys);
     Keys modes;
@@ -545,7 +545,16 @@ CouplingMode readCouplingMode(const Foam::dictionary& coupling)
     {
         modes.emplace_back(name(m));
     }
-    return couplingModes[s.choice("mode", modes)];
+    CouplingSettings c;
+    c.mode = couplingModes[s.choice("mode", modes)];
+    if (c.coupled())
+    {
+        c.interval = static_cast<int>(s.integer("interval", 0, 1000000));
+        c.spinUpTime = s.number("spinUpTime");
+        c.logLawStart = s.choice("initialFlow", {"logLaw", "fields"}) == 0;
+        s.check([&] { dem::requireInRange(s.qualified("spinUpTime"), c.spinUpTime, 0.0, HUGE_VAL); });
+    }
+    return c;
 }
 
 NumericsSettings readNumericsSettings(const Foam::dictionary& numerics)
@@ -576,7 +585,7 @@ CaseSettings readCaseSettings(const Foam::dictionary& demProperties)
     c.bed = readBedParameters(top.dict("bed", bedKeys));
     c.fluid = readFluidSettings(top.dict("fluid", fluidKeys));
     c.wind = readWindSettings(top.dict("wind", windKeys));
-    c.coupling = readCouplingMode(top.dict("coupling", couplingKeys));
+    c.coupling = readCouplingSettings(top.dict("coupling", couplingKeys));
     c.numerics = readNumericsSettings(top.dict("numerics", numericsKeys));
 
     top.check(

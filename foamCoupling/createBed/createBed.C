@@ -116,7 +116,9 @@ void makeBed(const std::string& constant, const entrain::CaseSettings& s, bool r
              << ", crust/strength " << s.crust.strength << ")" << endl;
     }
     entrain::writeBedSummary(summaryPath, summary, s, sim);
-    Info << "Wrote " << summaryPath.c_str() << endl;
+    const std::string geometryPath = constant + "/bedGeometry";
+    entrain::writeBedGeometry(geometryPath, summary, s, sim);
+    Info << "Wrote " << summaryPath.c_str() << " and " << geometryPath.c_str() << endl;
 }
 
 } // namespace

@@ -109,8 +109,21 @@ void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEven
       << "  \"timeStep\": " << number(f.timeStep) << ",\n"
       << "  \"stiffnessScale\": " << number(f.stiffnessScale) << ",\n"
       << "  \"surfaceHeight\": " << number(f.surfaceHeight) << ",\n"
-      << "  \"zeroPlane\": " << number(f.zeroPlane) << "\n"
-      << "}\n";
+      << "  \"zeroPlane\": " << number(f.zeroPlane) << ",\n"
+      << "  \"coupling\": \"" << f.coupling << "\"";
+    if (f.coupling != "prescribed")
+    {
+        s << ",\n"
+          << "  \"couplingInterval\": " << f.couplingInterval << ",\n"
+          << "  \"fluidTimeStep\": " << number(f.fluidTimeStep) << ",\n"
+          << "  \"spinUpTime\": " << number(f.spinUpTime) << ",\n"
+          << "  \"bedShearRatio\": " << number(f.bedShearRatio) << ",\n"
+          << "  \"momentumImbalance\": " << number(f.momentumImbalance) << ",\n"
+          << "  \"wallTimeDem\": " << number(f.wallTimeDem) << ",\n"
+          << "  \"wallTimeFluid\": " << number(f.wallTimeFluid) << ",\n"
+          << "  \"wallTimeExchange\": " << number(f.wallTimeExchange);
+    }
+    s << "\n}\n";
     replaceFile(path, s.str());
 }
 

@@ -4,7 +4,7 @@
 // window (system/controlDict endTime), writing postProcessing/entrainment/takeoff.csv and
 // summary.json (DESIGN §9).
 //
-// usage: entrainFoam [-case DIR] [-stopAfter N] [-noVTK]
+// usage: entrainFoam [-case DIR] [-stopAfter N] [-noVTK] [-restart] [-fluidOnly]
 //   -stopAfter N   stop at the N-th take-off (the threshold search needs only the first)
 //   -noVTK         no VTK/ output (otherwise grains and bonds every writeInterval of
 //                  system/controlDict, in seconds of simulated time, for ParaView) and no
@@ -12,13 +12,17 @@
 //   -restart       continue from restart/ (state, events so far), written with the VTK files;
 //                  the continued run repeats the uninterrupted one exactly
 //
-// coupling/mode prescribed is the paper's log-law wind; oneWay and twoWay (an OpenFOAM flow) are
-// recognised but not implemented yet, and stop with a message.
+//   -fluidOnly     coupled modes: the solved wind alone, startTime to endTime (no grains)
+//
+// coupling/mode prescribed is the paper's log-law wind; oneWay and twoWay solve the wind above the
+// bed with OpenFOAM (CoupledRun.H, docs/coupling.md).
 
 #include "BedSetup.H"
 #include "DemDictionary.H"
 #include "Entrainment.H"
+#include "CoupledRun.H"
 #include "EntrainmentOutput.H"
+#include "RunOutput.H"
 #include "TextOutput.H"
 #include "VtkWriter.H"
 
@@ -42,128 +46,6 @@ using entrain::Clock;
 using entrain::format;
 using entrain::secondsSince;
 
-// Written every writeInterval of simulated time (and at the start and the end): the grains and
-// bonds for ParaView (VTK/particles_<k>.vtp, VTK/bonds_<k>.vtp and their .pvd series) and the
-// state to restart from (restart/state.dat in the bed file format, restart/events.csv, and
-// restart/run.dat with the surface, the exposure map's state and the VTK series so far).
-template <int D> class Output
-{
-public:
-    Output(const std::string& caseDir, double interval, const entrain::CaseSettings& s)
-        : vtkFolder_(caseDir + "/VTK"), restartFolder_(caseDir + "/restart"), interval_(interval),
-          settings_(s), grains_(vtkFolder_ + "/particles.pvd"), bonds_(vtkFolder_ + "/bonds.pvd")
-    {
-        if (interval_ > 0.0)
-        {
-            Foam::mkDir(vtkFolder_);
-            Foam::mkDir(restartFolder_);
-        }
-    }
-
-    bool enabled() const { return interval_ > 0.0; }
-
-    // Writes when the time has reached the next write time, or when forced (the start and the
-    // end of the run) unless this time is written already.
-    void maybeWrite(dem::Simulation<D>& sim, const dem::WindDrag<D>& drag,
-                    const dem::EntrainmentMonitor<D>& monitor, double zeroPlane, bool force = false)
-    {
-        const bool due = sim.time() >= next_ - 1e-12;
-        const bool written = count_ > 0 && sim.time() <= lastTime_;
-        if (!(interval_ > 0.0) || written || !(due || force))
-        {
-            return;
-        }
-        lastTime_ = sim.time();
-        const std::string k = std::to_string(count_++);
-        dem::writeGrainsVtp(vtkFolder_ + "/particles_" + k + ".vtp", sim, drag.exposedFraction(),
-                            monitor.entrained());
-        dem::writeBondsVtp(vtkFolder_ + "/bonds_" + k + ".vtp", sim);
-        grains_.add(sim.time(), "particles_" + k + ".vtp");
-        bonds_.add(sim.time(), "bonds_" + k + ".vtp");
-        while (next_ <= sim.time() + 1e-12)
-        {
-            next_ += interval_;
-        }
-        writeRestart(sim, drag, monitor, zeroPlane);
-    }
-
-    // Reads the restart state into sim, drag and monitor; returns the zero plane.
-    double restore(dem::Simulation<D>& sim, dem::WindDrag<D>& drag,
-                   dem::EntrainmentMonitor<D>& monitor, double& surface)
-    {
-        std::ifstream in(restartFolder_ + "/run.dat");
-        std::string tag;
-        double zeroPlane = 0.0;
-        long lastUpdate = 0, exposed = 0, series = 0;
-        in >> tag >> surface >> zeroPlane >> lastUpdate >> next_ >> exposed;
-        if (!in || tag != "entrainFoamRestart1")
-        {
-            throw dem::BedFileError(restartFolder_ + "/run.dat",
-                                    "is missing or not a restart file");
-        }
-        std::vector<double> fraction(exposed);
-        for (double& f : fraction)
-        {
-            in >> f;
-        }
-        in >> series;
-        for (long e = 0; e < series && in; ++e)
-        {
-            double t;
-            std::string g, b;
-            in >> t >> g >> b;
-            grains_.add(t, g);
-            bonds_.add(t, b);
-        }
-        if (!in)
-        {
-            throw dem::BedFileError(restartFolder_ + "/run.dat", "is truncated");
-        }
-        count_ = series;
-        lastTime_ = sim.time();
-        drag.restoreExposure(fraction, lastUpdate);
-        monitor = dem::EntrainmentMonitor<D>(surface);
-        monitor.restore(sim, entrain::readTakeoffCsv<D>(restartFolder_ + "/events.csv"));
-        return zeroPlane;
-    }
-
-    std::string statePath() const { return restartFolder_ + "/state.dat"; }
-
-private:
-    std::string vtkFolder_, restartFolder_;
-    double interval_;
-    const entrain::CaseSettings& settings_;
-    double next_ = 0.0;
-    double lastTime_ = 0.0;
-    long count_ = 0;
-    dem::PvdSeries grains_, bonds_;
-
-    void writeRestart(dem::Simulation<D>& sim, const dem::WindDrag<D>& drag,
-                      const dem::EntrainmentMonitor<D>& monitor, double zeroPlane)
-    {
-        // A list rebuilt here is rebuilt the same way when the state is read back, so that
-        // the continued run repeats this one exactly (dem::Simulation::restoreState).
-        sim.refreshNeighbours();
-        dem::writeBed(statePath(), sim, entrain::bedFileInfo(settings_));
-        entrain::writeTakeoffCsv<D>(restartFolder_ + "/events.csv", monitor.events());
-        std::ostringstream os;
-        os << std::setprecision(17) << "entrainFoamRestart1 " << monitor.surfaceHeight() << ' '
-           << zeroPlane << ' ' << drag.lastUpdate() << ' ' << next_ << ' '
-           << drag.exposedFraction().size() << '\n';
-        for (double f : drag.exposedFraction())
-        {
-            os << f << '\n';
-        }
-        os << grains_.entries().size() << '\n';
-        for (std::size_t e = 0; e < grains_.entries().size(); ++e)
-        {
-            os << grains_.entries()[e].first << ' ' << grains_.entries()[e].second << ' '
-               << bonds_.entries()[e].second << '\n';
-        }
-        entrain::replaceFile(restartFolder_ + "/run.dat", os.str());
-    }
-};
-
 template <int D>
 void run(const entrain::CaseSettings& s, const std::string& caseDir, double endTime, long stopAfter,
          double vtkInterval, bool restart)
@@ -176,7 +58,7 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
         throw dem::BedFileError(bedPath, "does not exist: run createBed first (the case's "
                                          "Allrun does)");
     }
-    Output<D> output(caseDir, vtkInterval, s);
+    entrain::Output<D> output(caseDir, vtkInterval, s);
     if (restart && !Foam::isFile(output.statePath()))
     {
         throw dem::BedFileError(output.statePath(), "does not exist: nothing to restart from "
@@ -302,6 +184,8 @@ int main(int argc, char* argv[])
     argList::addOption("stopAfter", "N", "stop at the N-th take-off (0: run to endTime)");
     argList::addBoolOption("noVTK", "write no VTK files for ParaView (and no restart state)");
     argList::addBoolOption("restart", "continue from restart/ (written every writeInterval)");
+    argList::addBoolOption("fluidOnly", "coupled modes: the flow alone from startTime to endTime "
+                                        "(no bed, no grains)");
     argList args(argc, argv);
     if (!args.checkRootCase())
     {
@@ -318,11 +202,19 @@ int main(int argc, char* argv[])
     {
         FatalErrorInFunction << "-stopAfter must be >= 0, got " << stopAfter << exit(FatalError);
     }
-    if (settings.coupling != entrain::CouplingMode::prescribed)
+    const bool fluidOnly = args.found("fluidOnly");
+    if (fluidOnly && !settings.coupling.coupled())
     {
         FatalIOErrorInFunction(demProperties.subDict("coupling"))
-            << "coupling/mode " << entrain::name(settings.coupling)
-            << " is not implemented yet; the implemented mode is prescribed (the log-law wind)"
+            << "-fluidOnly runs the solved wind alone: coupling/mode must be oneWay or twoWay, "
+               "got prescribed"
+            << exit(FatalIOError);
+    }
+    if (args.found("restart") && settings.coupling.coupled())
+    {
+        FatalIOErrorInFunction(demProperties.subDict("coupling"))
+            << "-restart continues prescribed-wind runs only; a coupled run (coupling/mode "
+            << entrain::name(settings.coupling.mode) << ") starts again from its spin-up"
             << exit(FatalIOError);
     }
     const double endTime = runTime.endTime().value();
@@ -338,7 +230,21 @@ int main(int argc, char* argv[])
         args.found("noVTK") ? 0.0 : runTime.controlDict().getOrDefault<scalar>("writeInterval", 0);
     try
     {
-        if (settings.dimension == 2)
+        if (fluidOnly)
+        {
+            entrain::runFluidOnly(settings, runTime);
+        }
+        else if (settings.coupling.coupled() && settings.dimension == 2)
+        {
+            entrain::CoupledRun<2>(settings, caseDir, runTime, endTime, stopAfter, vtkInterval)
+                .run();
+        }
+        else if (settings.coupling.coupled())
+        {
+            entrain::CoupledRun<3>(settings, caseDir, runTime, endTime, stopAfter, vtkInterval)
+                .run();
+        }
+        else if (settings.dimension == 2)
         {
             run<2>(settings, caseDir, endTime, stopAfter, vtkInterval, args.found("restart"));
         }

@@ -51,7 +51,8 @@ set(_errorsDictionary
     missingKey misspeltKey misspeltModel wrongType negativeStiffness zeroStiffness
     negativeDensity zeroDiameter dampingRatioOne negativeFriction timeStepAboveLimit
     settleTimeStepAboveLimit crustTooThick notANumber infinity emptyBed corruptedBed otherDiameter)
-set(_errorsEntrainFoamOnly missingBed endTimeZero endTimeNegative stopAfterNegative twoWay)
+set(_errorsEntrainFoamOnly missingBed endTimeZero endTimeNegative stopAfterNegative twoWay
+    coupledNoMesh)
 foreach(_tool createBed entrainFoam)
   set(_checks ${_errorsDictionary})
   if(_tool STREQUAL entrainFoam)

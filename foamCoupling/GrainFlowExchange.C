@@ -1,0 +1,166 @@
+// Grain <-> flow exchange: cell search, velocity at the grains, the drag's reaction.
+#include "GrainFlowExchange.H"
+
+#include "interpolationCellPoint.H"
+
+#include <cmath>
+
+namespace entrain
+{
+
+template <int D>
+GrainFlowExchange<D>::GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, double z0)
+    : flow_(flow), box_(box), z0_(z0), search_(flow.mesh(), Foam::polyMesh::FACE_PLANES)
+{
+    const Foam::fvMesh& mesh = flow.mesh();
+    const Foam::boundBox& bounds = mesh.bounds();
+    auto requireSpan = [&](int axis, double meshSpan, const char* name)
+    {
+        if (std::abs(meshSpan - box.length[axis]) > 1e-6 * box.length[axis])
+        {
+            FatalErrorInFunction << "The mesh spans " << meshSpan << " m along " << name
+                                 << " but the bed is " << box.length[axis]
+                                 << " m long: the channel's periodic extent must be the bed's "
+                                    "(make the mesh from constant/bedGeometry)"
+                                 << Foam::exit(Foam::FatalError);
+        }
+    };
+    requireSpan(0, bounds.span().x(), "x");
+    if (D == 3)
+    {
+        requireSpan(dem::spanwiseAxis, bounds.span().z(), "z");
+    }
+    midDepth_ = 0.5 * (bounds.min().z() + bounds.max().z());
+    wallCell_.assign(mesh.nCells(), 0);
+    for (Foam::label cell : flow.bed().faceCells())
+    {
+        wallCell_[cell] = 1;
+    }
+}
+
+template <int D> Foam::point GrainFlowExchange<D>::meshPoint(const dem::Vec<D>& x) const
+{
+    const dem::Vec<D> w = box_.wrap(x);
+    const Foam::boundBox& bounds = flow_.mesh().bounds();
+    // Inside the channel by a hair, so that a centre on (or beyond) a face finds its cell.
+    const double margin = 1e-9 * flow_.height();
+    const double y = std::min(std::max(w[dem::verticalAxis], flow_.bottom() + margin),
+                              flow_.top() - margin);
+    const double z = D == 3 ? bounds.min().z() + w[dem::spanwiseAxis] : midDepth_;
+    return Foam::point(bounds.min().x() + w[0], y, z);
+}
+
+template <int D>
+Foam::label GrainFlowExchange<D>::locate(std::size_t grain, const Foam::point& x)
+{
+    const Foam::fvMesh& mesh = flow_.mesh();
+    Foam::label& cell = cell_[grain];
+    if (cell >= 0)
+    {
+        if (mesh.pointInCell(x, cell, Foam::polyMesh::FACE_PLANES))
+        {
+            return cell;
+        }
+        for (Foam::label next : mesh.cellCells()[cell])
+        {
+            if (mesh.pointInCell(x, next, Foam::polyMesh::FACE_PLANES))
+            {
+                return cell = next;
+            }
+        }
+    }
+    ++treeSearches_;
+    cell = search_.findCell(x, -1, true);
+    if (cell < 0)
+    {
+        // A point on a face shared by two cells of the octree's boxes: the nearest cell holds it.
+        cell = search_.findNearestCell(x, -1, true);
+    }
+    return cell;
+}
+
+template <int D> void GrainFlowExchange<D>::locateAll(const dem::Particles<D>& p)
+{
+    cell_.resize(p.size(), -1);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        locate(i, meshPoint(p.position[i]));
+    }
+}
+
+template <int D>
+void GrainFlowExchange<D>::interpolate(const dem::Particles<D>& p, std::vector<dem::Vec<D>>& u)
+{
+    locateAll(p);
+    const Foam::volVectorField& U = flow_.U();
+    const Foam::interpolationCellPoint<Foam::vector> cellPoint(U);
+    const Foam::volVectorField& centres = flow_.mesh().C();
+    const double y0 = flow_.bottom();
+    u.resize(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const Foam::label cell = cell_[i];
+        const double height = p.position[i][dem::verticalAxis] - y0;
+        Foam::vector v = Foam::Zero;
+        if (height <= 0.0)
+        {
+            v = Foam::Zero; // below the bed wall: inside the bed, still air
+        }
+        else if (wallCell_[cell])
+        {
+            const double centre = centres[cell].y() - y0;
+            v = U[cell] * (std::log((height + z0_) / z0_) / std::log((centre + z0_) / z0_));
+        }
+        else
+        {
+            v = cellPoint.interpolate(meshPoint(p.position[i]), cell);
+        }
+        for (int a = 0; a < D; ++a)
+        {
+            u[i][a] = v[a];
+        }
+    }
+}
+
+template <int D>
+MomentumBalance GrainFlowExchange<D>::deposit(const dem::Particles<D>& p,
+                                              const std::vector<dem::Vec<D>>& impulse,
+                                              double fluidDensity, double dt)
+{
+    cell_.resize(p.size(), -1);
+    Foam::vectorField& s = flow_.source().primitiveFieldRef();
+    s = Foam::Zero;
+    MomentumBalance b;
+    for (std::size_t i = 0; i < impulse.size() && i < p.size(); ++i)
+    {
+        if (impulse[i].squaredNorm() == 0.0)
+        {
+            continue;
+        }
+        const Foam::label cell = locate(i, meshPoint(p.position[i]));
+        Foam::vector j = Foam::Zero;
+        for (int a = 0; a < D; ++a)
+        {
+            j[a] = impulse[i][a];
+        }
+        s[cell] -= j; // summed impulses first, scaled per cell below
+        b.grains += j.x();
+        b.magnitude += Foam::mag(j);
+    }
+    const Foam::scalarField& volume = flow_.mesh().V();
+    forAll(s, cell)
+    {
+        if (s[cell] != Foam::vector::zero)
+        {
+            s[cell] /= fluidDensity * volume[cell] * dt;
+            b.fluid += s[cell].x() * fluidDensity * volume[cell] * dt;
+        }
+    }
+    flow_.source().correctBoundaryConditions();
+    return b;
+}
+
+template class GrainFlowExchange<2>;
+template class GrainFlowExchange<3>;
+
+} // namespace entrain

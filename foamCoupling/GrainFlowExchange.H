@@ -1,0 +1,76 @@
+// The exchange between the grains and the solved wind (DESIGN §5).
+//
+// Fluid velocity at a grain: the grain's centre is located in a cell of the channel (a cached
+// cell per grain, checked first, then its neighbours, then an octree search of the mesh; the
+// periodic directions are wrapped into the mesh and a centre outside the channel is moved onto
+// its nearest face, below the bed wall onto the bed). In the cells on the bed wall the velocity
+// follows the rough-wall log law through the cell centre, U_c ln((y-y0+z0)/z0) / ln((y_c-y0+z0)/z0),
+// the profile the wall function (nutkAtmRoughWallFunction) assumes inside that cell, zero at the
+// wall and below it; elsewhere it is OpenFOAM's cell-point interpolation.
+//
+// Two-way coupling: the drag impulses the grains received during a fluid step's DEM sub-steps
+// are taken out of the cells that hold the grains, as the explicit source
+//     s_c = - sum_{i in c} J_i / (rho_f V_c dt_f)     [m/s^2]
+// so that what the grains gain the fluid loses, to round-off (balance() reports both sums).
+#pragma once
+
+#include "Box.H"
+#include "Particles.H"
+#include "WindFlow.H"
+
+#include "meshSearch.H"
+
+#include <memory>
+#include <vector>
+
+namespace entrain
+{
+
+struct MomentumBalance
+{
+    double grains = 0.0; // [N s] streamwise drag impulse the grains received
+    double fluid = 0.0;  // [N s] streamwise momentum the source gives the fluid over dt_f
+    double magnitude = 0.0; // [N s] sum of |J_i| (the scale of the round-off)
+    // |grains + fluid| relative to the impulses' magnitude
+    double relativeError() const
+    {
+        return magnitude > 0 ? std::abs(grains + fluid) / magnitude : 0.0;
+    }
+};
+
+template <int D> class GrainFlowExchange
+{
+public:
+    // z0 [m] the roughness length of the bed wall; box the DEM's periodic box, whose x (and z
+    // in 3D) extent must match the mesh's.
+    GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, double z0);
+
+    // Fills u with the fluid velocity at every grain's centre.
+    void interpolate(const dem::Particles<D>& p, std::vector<dem::Vec<D>>& u);
+
+    // Sets the flow's source to minus the impulses over dt [s] (two-way coupling) and returns
+    // the balance of the exchange.
+    MomentumBalance deposit(const dem::Particles<D>& p, const std::vector<dem::Vec<D>>& impulse,
+                            double fluidDensity, double dt);
+
+    // The cell of each grain after interpolate or deposit.
+    const std::vector<Foam::label>& cells() const { return cell_; }
+    // Cell searches that needed the octree (the cached cell and its neighbours missed).
+    long treeSearches() const { return treeSearches_; }
+
+private:
+    WindFlow& flow_;
+    dem::Box<D> box_;
+    double z0_;
+    double midDepth_ = 0; // [m] z of the grains' plane in a 2D case
+    Foam::meshSearch search_;
+    std::vector<Foam::label> cell_;
+    std::vector<char> wallCell_; // 1 for the cells on the bed wall
+    long treeSearches_ = 0;
+
+    Foam::point meshPoint(const dem::Vec<D>& x) const;
+    Foam::label locate(std::size_t grain, const Foam::point& x);
+    void locateAll(const dem::Particles<D>& p);
+};
+
+} // namespace entrain

@@ -1,0 +1,232 @@
+// The PIMPLE loop of the wind: momentum predictor, pressure correctors with Rhie–Chow fluxes,
+// turbulence update, all from OpenFOAM's finite-volume building blocks.
+#include "WindFlow.H"
+
+#include "adjustPhi.H"
+#include "constrainHbyA.H"
+#include "constrainPressure.H"
+#include "findRefCell.H"
+#include "fvc.H"
+#include "fvm.H"
+#include "wallPolyPatch.H"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace entrain
+{
+
+namespace
+{
+
+Foam::IOobject fieldIo(const Foam::fvMesh& mesh, const Foam::word& name)
+{
+    return Foam::IOobject(name, mesh.time().timeName(), mesh, Foam::IOobject::MUST_READ,
+                          Foam::IOobject::AUTO_WRITE);
+}
+
+// The one wall patch of the channel: the bed.
+Foam::label findBedPatch(const Foam::fvMesh& mesh)
+{
+    Foam::label bed = -1;
+    for (const Foam::polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (Foam::isA<Foam::wallPolyPatch>(patch))
+        {
+            if (bed >= 0)
+            {
+                FatalErrorInFunction << "The mesh " << mesh.polyMesh::instance()
+                                     << "/polyMesh has more than one wall patch ("
+                                     << mesh.boundaryMesh()[bed].name() << ", " << patch.name()
+                                     << "): the wind's channel has one wall, the bed at the "
+                                        "zero plane"
+                                     << Foam::exit(Foam::FatalError);
+            }
+            bed = patch.index();
+        }
+    }
+    if (bed < 0)
+    {
+        FatalErrorInFunction << "The mesh has no wall patch: the wind's channel needs the bed "
+                                "as a wall at the zero plane (type wall in polyMesh/boundary)"
+                             << Foam::exit(Foam::FatalError);
+    }
+    return bed;
+}
+
+} // namespace
+
+WindFlow::WindFlow(Foam::Time& runTime)
+    : mesh_(Foam::IOobject(Foam::fvMesh::defaultRegion, runTime.timeName(), runTime,
+                           Foam::IOobject::MUST_READ)),
+      pimple_(mesh_), p_(fieldIo(mesh_, "p"), mesh_), U_(fieldIo(mesh_, "U"), mesh_),
+      phi_(Foam::IOobject("phi", runTime.timeName(), mesh_, Foam::IOobject::READ_IF_PRESENT,
+                          Foam::IOobject::AUTO_WRITE),
+           Foam::fvc::flux(U_)),
+      source_(Foam::IOobject("dragSource", runTime.timeName(), mesh_, Foam::IOobject::NO_READ,
+                             Foam::IOobject::NO_WRITE),
+              mesh_, Foam::dimensionedVector(Foam::dimAcceleration, Foam::Zero)),
+      fvOptions_(Foam::fv::options::New(mesh_))
+{
+    Foam::setRefCell(p_, pimple_.dict(), pRefCell_, pRefValue_);
+    mesh_.setFluxRequired(p_.name());
+    laminarTransport_.reset(new Foam::singlePhaseTransportModel(U_, phi_));
+    turbulence_ = Foam::incompressible::turbulenceModel::New(U_, phi_, *laminarTransport_);
+    turbulence_->validate();
+    bedPatch_ = findBedPatch(mesh_);
+    const Foam::boundBox& box = mesh_.bounds();
+    bottom_ = box.min().y();
+    top_ = box.max().y();
+}
+
+WindFlow::~WindFlow() = default;
+
+void WindFlow::setBodyForce(double f) { bodyForce_ = f; }
+
+void WindFlow::setLogLaw(double uStar, double kappa, double z0)
+{
+    const double cMu = 0.09;
+    const Foam::volVectorField& centres = mesh_.C();
+    // Cell values only: the wall functions of epsilon and omega set their wall cells during the
+    // turbulence model's next correction, and nut follows from k and epsilon (validate).
+    auto setProfile = [&](auto&& valueAt, Foam::volScalarField& field)
+    {
+        Foam::scalarField& values = field.primitiveFieldRef();
+        forAll(values, cell)
+        {
+            values[cell] = valueAt(centres[cell].y() - bottom_);
+        }
+    };
+    Foam::vectorField& u = U_.primitiveFieldRef();
+    forAll(u, cell)
+    {
+        const double z = std::max(centres[cell].y() - bottom_, z0 * 1.0001);
+        u[cell] = Foam::vector(uStar / kappa * std::log(z / z0), 0, 0);
+    }
+    U_.correctBoundaryConditions();
+    phi_ = Foam::fvc::flux(U_);
+    const double k = uStar * uStar / std::sqrt(cMu);
+    Foam::objectRegistry& registry = mesh_;
+    if (registry.foundObject<Foam::volScalarField>("k"))
+    {
+        setProfile([&](double) { return k; }, registry.lookupObjectRef<Foam::volScalarField>("k"));
+    }
+    auto epsilon = [&](double z) { return uStar * uStar * uStar / (kappa * (z + z0)); };
+    if (registry.foundObject<Foam::volScalarField>("epsilon"))
+    {
+        setProfile(epsilon, registry.lookupObjectRef<Foam::volScalarField>("epsilon"));
+    }
+    if (registry.foundObject<Foam::volScalarField>("omega"))
+    {
+        setProfile([&](double z) { return epsilon(z) / (cMu * k); },
+                   registry.lookupObjectRef<Foam::volScalarField>("omega"));
+    }
+    turbulence_->validate();
+}
+
+void WindFlow::solve()
+{
+    using namespace Foam;
+    const dimensionedVector bodyForce("bodyForce", dimAcceleration, vector(bodyForce_, 0, 0));
+    while (pimple_.loop())
+    {
+        tmp<fvVectorMatrix> tUEqn(fvm::ddt(U_) + fvm::div(phi_, U_) +
+                                      turbulence_->divDevReff(U_) ==
+                                  fvOptions_(U_) + bodyForce + source_);
+        fvVectorMatrix& UEqn = tUEqn.ref();
+        UEqn.relax();
+        fvOptions_.constrain(UEqn);
+        if (pimple_.momentumPredictor())
+        {
+            Foam::solve(UEqn == -fvc::grad(p_));
+            fvOptions_.correct(U_);
+        }
+        while (pimple_.correct())
+        {
+            correctPressure(UEqn);
+        }
+        if (pimple_.turbCorr())
+        {
+            laminarTransport_->correct();
+            turbulence_->correct();
+        }
+    }
+}
+
+// One pressure correction: the flux of the momentum equation's H/A with the time-derivative
+// correction, made divergence free by the pressure Poisson equation, then U from the new p.
+void WindFlow::correctPressure(Foam::fvVectorMatrix& UEqn)
+{
+    using namespace Foam;
+    const volScalarField rAU(1.0 / UEqn.A());
+    volVectorField HbyA(constrainHbyA(rAU * UEqn.H(), U_, p_));
+    surfaceScalarField phiHbyA("phiHbyA",
+                               fvc::flux(HbyA) + fvc::interpolate(rAU) * fvc::ddtCorr(U_, phi_));
+    if (p_.needReference())
+    {
+        adjustPhi(phiHbyA, U_, p_);
+    }
+    tmp<volScalarField> rAtU(rAU);
+    if (pimple_.consistent())
+    {
+        rAtU = 1.0 / max(1.0 / rAU - UEqn.H1(), 0.1 / rAU);
+        phiHbyA += fvc::interpolate(rAtU() - rAU) * fvc::snGrad(p_) * mesh_.magSf();
+        HbyA -= (rAU - rAtU()) * fvc::grad(p_);
+    }
+    constrainPressure(p_, U_, phiHbyA, rAtU());
+    while (pimple_.correctNonOrthogonal())
+    {
+        fvScalarMatrix pEqn(fvm::laplacian(rAtU(), p_) == fvc::div(phiHbyA));
+        pEqn.setReference(pRefCell_, pRefValue_);
+        pEqn.solve(mesh_.solver(p_.select(pimple_.finalInnerIter())));
+        if (pimple_.finalNonOrthogonalIter())
+        {
+            phi_ = phiHbyA - pEqn.flux();
+        }
+    }
+    p_.relax();
+    U_ = HbyA - rAtU * fvc::grad(p_);
+    U_.correctBoundaryConditions();
+    fvOptions_.correct(U_);
+}
+
+double WindFlow::bedShearStress() const
+{
+    using namespace Foam;
+    const fvPatch& patch = bed();
+    const tmp<volScalarField> tnuEff = turbulence_->nuEff();
+    const scalarField& nuEff = tnuEff().boundaryField()[bedPatch_];
+    const vectorField snGradU(U_.boundaryField()[bedPatch_].snGrad());
+    const scalarField& area = patch.magSf();
+    double force = 0.0, total = 0.0;
+    forAll(area, face)
+    {
+        // snGrad on a wall is (U_wall - U_cell) / distance: the flow pulls the wall along x with
+        // minus nuEff times it.
+        force -= nuEff[face] * snGradU[face].x() * area[face];
+        total += area[face];
+    }
+    return total > 0 ? force / total : 0.0;
+}
+
+void WindFlow::scale(double r)
+{
+    using namespace Foam;
+    U_ *= r;
+    phi_ *= r;
+    p_ *= r * r;
+    const objectRegistry& registry = mesh_;
+    auto scaleField = [&](const char* name, double factor)
+    {
+        if (registry.foundObject<volScalarField>(name))
+        {
+            registry.lookupObjectRef<volScalarField>(name) *= factor;
+        }
+    };
+    scaleField("k", r * r);
+    scaleField("epsilon", r * r * r);
+    scaleField("omega", r);
+    scaleField("nut", r);
+}
+
+} // namespace entrain

@@ -1,0 +1,85 @@
+// The wind above the bed as a solved flow (DESIGN §5): an incompressible PIMPLE solver written
+// with OpenFOAM's library. The case supplies the mesh (constant/polyMesh, a channel from the zero
+// plane to the top), the fields of the start time (0/U, 0/p and those of the turbulence model),
+// constant/transportProperties, constant/turbulenceProperties, system/fvSchemes, system/fvSolution
+// (a PIMPLE dictionary) and optionally fvOptions, all as users know them from OpenFOAM's solvers.
+//
+// Each step solves
+//     dU/dt + div(phi U) - div(nuEff dev2(grad U)) = -grad p + f + s + fvOptions
+// with f = u*^2/h x the streamwise body force that drives the channel (the bed shear stress is
+// then rho u*^2 in equilibrium) and s [m/s^2] the explicit momentum source the caller sets (the
+// reaction of the grains' drag in two-way coupling).
+#pragma once
+
+#include "autoPtr.H"
+#include "fvMesh.H"
+#include "fvOptions.H"
+#include "pimpleControl.H"
+#include "singlePhaseTransportModel.H"
+#include "surfaceFields.H"
+#include "turbulentTransportModel.H"
+#include "volFields.H"
+
+namespace entrain
+{
+
+class WindFlow
+{
+public:
+    // Reads the mesh and fields of runTime's current time.
+    explicit WindFlow(Foam::Time& runTime);
+    ~WindFlow();
+    WindFlow(const WindFlow&) = delete;
+    WindFlow& operator=(const WindFlow&) = delete;
+
+    Foam::fvMesh& mesh() { return mesh_; }
+    const Foam::fvMesh& mesh() const { return mesh_; }
+    const Foam::volVectorField& U() const { return U_; }
+    // [m/s^2] the explicit source s, zero until set; the caller fills its internal field.
+    Foam::volVectorField& source() { return source_; }
+
+    // The bottom wall (the bed, at the zero plane) and the channel's extent.
+    const Foam::fvPatch& bed() const { return mesh_.boundary()[bedPatch_]; }
+    double bottom() const { return bottom_; } // [m] y of the bed wall (the zero plane)
+    double top() const { return top_; }       // [m] y of the channel's top
+    double height() const { return top_ - bottom_; }
+
+    // [m/s^2] the streamwise body force f.
+    void setBodyForce(double f);
+    double bodyForce() const { return bodyForce_; }
+
+    // Sets U and the turbulence fields to the log law over the bed, u*/kappa ln((y-y0)/z0) with
+    // k = u*^2/sqrt(Cmu), epsilon = u*^3/(kappa (y-y0+z0)), omega = epsilon/(Cmu k), nut from
+    // them: the equilibrium of a rough wall, which makes the spin-up short.
+    void setLogLaw(double uStar, double kappa, double z0);
+
+    // Advances one time step (the caller has advanced runTime) with nOuterCorrectors PIMPLE
+    // iterations of momentum predictor, pressure correctors and turbulence update.
+    void solve();
+
+    // [m^2/s^2] the plan average of the kinematic shear stress on the bed wall (nuEff dU/dn).
+    double bedShearStress() const;
+    // Scales the flow as a rough-wall flow scales with u*: U, phi by r, p and k by r^2, epsilon
+    // by r^3, omega and nut by r (a flow spun up at one u* starts the next trial near steady).
+    void scale(double r);
+
+private:
+    Foam::fvMesh mesh_;
+    Foam::pimpleControl pimple_;
+    Foam::volScalarField p_;
+    Foam::volVectorField U_;
+    Foam::surfaceScalarField phi_;
+    Foam::volVectorField source_;
+    Foam::label pRefCell_ = 0;
+    Foam::scalar pRefValue_ = 0;
+    Foam::autoPtr<Foam::singlePhaseTransportModel> laminarTransport_;
+    Foam::autoPtr<Foam::incompressible::turbulenceModel> turbulence_;
+    Foam::fv::options& fvOptions_;
+    Foam::label bedPatch_ = -1;
+    double bottom_ = 0, top_ = 0;
+    double bodyForce_ = 0;
+
+    void correctPressure(Foam::fvVectorMatrix& UEqn);
+};
+
+} // namespace entrain

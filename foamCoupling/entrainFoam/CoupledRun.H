@@ -1,0 +1,350 @@
+// entrainFoam's coupled modes (DESIGN §5, docs/coupling.md): the wind is a solved flow above the
+// bed (WindFlow) that gives its velocity to the grains (oneWay) and, in twoWay, takes back the
+// reaction of their drag (GrainFlowExchange).
+//
+// One run has two phases on the flow's clock (OpenFOAM's runTime):
+//   spin-up  coupling/spinUpTime of flow alone with the grains held where they are (in twoWay
+//            the held grains' drag already acts on the flow), from the log law or from the
+//            start time's fields (coupling/initialFlow);
+//   release  the grains move; each fluid step of deltaT advances the DEM by coupling/interval
+//            sub-steps (or deltaT / DEM step, rounded up, when 0) with the flow's velocity at the
+//            grains held for the step, then the flow takes its step with the drag's reaction.
+// The observation window (endTime) starts at the release: take-off times are counted from it,
+// like the prescribed wind's from its start. The flow's fields are written at the controlDict's
+// writeInterval of the flow's clock; the grains' VTK series keeps the flow's clock too.
+#pragma once
+
+#include "BedSetup.H"
+#include "DemDictionary.H"
+#include "Entrainment.H"
+#include "EntrainmentOutput.H"
+#include "GrainFlowExchange.H"
+#include "RunOutput.H"
+#include "TextOutput.H"
+#include "WindFlow.H"
+
+#include "OFstream.H"
+#include "Time.H"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace entrain
+{
+
+// Wall-clock time spent in a part of the run.
+class Stopwatch
+{
+public:
+    template <class F> auto time(F&& f)
+    {
+        const Clock::time_point start = Clock::now();
+        struct Add
+        {
+            Stopwatch& w;
+            Clock::time_point start;
+            ~Add() { w.seconds_ += secondsSince(start); }
+        } add{*this, start};
+        return f();
+    }
+    double seconds() const { return seconds_; }
+
+private:
+    double seconds_ = 0.0;
+};
+
+// [m/s^2] the streamwise body force that holds the channel at friction velocity u*: in
+// equilibrium the bed carries the weight of the whole column, rho f h = rho u*^2.
+inline double drivingForce(double uStar, double channelHeight)
+{
+    return uStar * uStar / channelHeight;
+}
+
+// Stops with a message when the case has no mesh for the wind.
+inline void requireMesh(const Foam::Time& runTime)
+{
+    const std::string mesh = std::string(runTime.path()) + "/constant/polyMesh";
+    if (!Foam::isFile(mesh + "/points") && !Foam::isFile(mesh + "/points.gz"))
+    {
+        throw dem::BedFileError(mesh, "has no mesh: the coupled modes solve the wind on the case's "
+                                      "mesh; make it with blockMesh after createBed (the case's "
+                                      "Allrun does; system/blockMeshDict reads "
+                                      "constant/bedGeometry, which createBed writes)");
+    }
+}
+
+// -fluidOnly: the flow alone over runTime's start to end time (no bed, no grains), for the
+// comparison with OpenFOAM's own solvers and the clear-channel validation.
+inline void runFluidOnly(const CaseSettings& s, Foam::Time& runTime)
+{
+    using Foam::endl;
+    using Foam::Info;
+    requireMesh(runTime);
+    WindFlow flow(runTime);
+    flow.setBodyForce(drivingForce(s.wind.uStar, flow.height()));
+    if (s.coupling.logLawStart)
+    {
+        flow.setLogLaw(s.wind.uStar, s.wind.kappa, s.roughnessLength());
+    }
+    Info << "Flow alone: channel " << format(flow.bottom()).c_str() << " to "
+         << format(flow.top()).c_str() << " m, body force "
+         << format(flow.bodyForce()).c_str() << " m/s^2 (u* = " << s.wind.uStar << " m/s)"
+         << endl;
+    const Clock::time_point start = Clock::now();
+    while (runTime.run())
+    {
+        ++runTime;
+        flow.solve();
+        runTime.write();
+    }
+    Info << "Flow alone: t = " << runTime.timeName() << " s, bed shear stress / u*^2 = "
+         << format(flow.bedShearStress() / (s.wind.uStar * s.wind.uStar)).c_str()
+         << ", wall time " << format(secondsSince(start), 3).c_str() << " s" << endl;
+}
+
+template <int D> class CoupledRun
+{
+public:
+    CoupledRun(const CaseSettings& s, const std::string& caseDir, Foam::Time& runTime,
+               double window, long stopAfter, double vtkInterval)
+        : s_(s), caseDir_(caseDir), runTime_(runTime), window_(window), stopAfter_(stopAfter),
+          output_(caseDir, vtkInterval, s)
+    {
+    }
+
+    void run();
+
+private:
+    const CaseSettings& s_;
+    const std::string caseDir_;
+    Foam::Time& runTime_;
+    double window_;
+    long stopAfter_;
+    Output<D> output_;
+    Stopwatch demClock_, fluidClock_, exchangeClock_;
+    double worstImbalance_ = 0.0;
+
+    void writeFoamFile() const;
+};
+
+template <int D> void CoupledRun<D>::writeFoamFile() const
+{
+    // ParaView's OpenFOAM reader opens a case through an (empty) <case>.foam file.
+    const std::string name = caseDir_ + "/" + std::string(runTime_.caseName()) + ".foam";
+    if (!Foam::isFile(name))
+    {
+        replaceFile(name, "");
+    }
+}
+
+template <int D> void CoupledRun<D>::run()
+{
+    using Foam::endl;
+    using Foam::Info;
+    const bool twoWay = s_.coupling.twoWay();
+    const std::string bedPath = caseDir_ + "/constant/bed.dat";
+    if (!Foam::isFile(bedPath))
+    {
+        throw dem::BedFileError(bedPath, "does not exist: run createBed first (the case's "
+                                         "Allrun does)");
+    }
+    dem::Simulation<D> sim = loadSandBed<D>(bedPath, s_);
+    const dem::BedSummary bed = installCaseCrust(sim, s_);
+    Info << "Bed: " << bed.grains << " grains, surface " << format(bed.surfaceHeight).c_str()
+         << " m, zero plane " << format(bed.zeroPlane).c_str() << " m, " << bed.bonds
+         << " bonds" << endl;
+
+    requireMesh(runTime_);
+    WindFlow flow(runTime_);
+    const double d = s_.particles.diameter;
+    if (std::abs(flow.bottom() - bed.zeroPlane) > 1e-3 * d)
+    {
+        std::ostringstream msg;
+        msg << "the mesh's bed wall is at y = " << flow.bottom() << " m but the bed's zero plane "
+            << "is at y0 = " << bed.zeroPlane << " m (constant/bedSummary.json): make the mesh "
+            << "again with blockMesh after createBed (system/blockMeshDict reads "
+               "constant/bedGeometry)";
+        throw dem::BedFileError(caseDir_ + "/constant/polyMesh", msg.str());
+    }
+    const double uStar = s_.wind.uStar;
+    const double z0 = s_.roughnessLength();
+    flow.setBodyForce(drivingForce(uStar, flow.height()));
+    if (s_.coupling.logLawStart)
+    {
+        flow.setLogLaw(uStar, s_.wind.kappa, z0);
+    }
+    GrainFlowExchange<D> exchange(flow, sim.box(), z0);
+    writeFoamFile();
+
+    dem::LogLawWind wind{uStar, s_.wind.kappa, z0, bed.zeroPlane};
+    const dem::FluidProperties fluid{s_.fluid.density, s_.fluid.kinematicViscosity};
+    dem::WindDrag<D> drag(wind, fluid, 0.1 * s_.smallestDiameter(), s_.wind.exposureInterval,
+                          sim.box());
+    dem::EntrainmentMonitor<D> monitor(bed.surfaceHeight);
+    std::vector<dem::Vec<D>> fluidVelocity;
+    drag.setFluidVelocity(&fluidVelocity);
+    sim.addForceHook([&](dem::Simulation<D>& sm) { drag.apply(sm, &monitor.entrained()); });
+
+    // The two time steps: N DEM sub-steps per fluid step.
+    const double limit = sim.criticalTimeStep();
+    double demStep = s_.numerics.timeStepFactor * limit;
+    int interval = s_.coupling.interval;
+    if (interval > 0)
+    {
+        runTime_.setDeltaT(interval * demStep, false);
+    }
+    else
+    {
+        interval = static_cast<int>(std::ceil(runTime_.deltaTValue() / demStep - 1e-9));
+        interval = std::max(interval, 1);
+        demStep = runTime_.deltaTValue() / interval;
+    }
+    sim.setTimeStep(demStep);
+    const double fluidStep = runTime_.deltaTValue();
+    Info << "Wind: " << name(s_.coupling.mode) << " coupling with the flow of "
+         << flow.mesh().nCells() << " cells, channel " << format(flow.height() / d, 4).c_str()
+         << " d high, body force " << format(flow.bodyForce()).c_str() << " m/s^2 (u* = " << uStar
+         << " m/s); fluid step " << format(fluidStep).c_str() << " s = " << interval
+         << " DEM steps of " << format(demStep).c_str() << " s (" << format(demStep / limit, 3).c_str()
+         << " of the stable limit, stiffness scale " << s_.numerics.stiffnessScale << ")" << endl;
+
+    Foam::mkDir(caseDir_ + "/postProcessing/entrainment");
+    Foam::OFstream momentumLog(caseDir_ + "/postProcessing/entrainment/momentum.csv");
+    momentumLog << "flowTime,phase,grainImpulse,fluidMomentum,relativeError,bedShearRatio" << endl;
+    auto exchangeMomentum = [&](const char* phase, double dt)
+    {
+        if (!twoWay)
+        {
+            return;
+        }
+        const MomentumBalance b = exchangeClock_.time(
+            [&] { return exchange.deposit(sim.particles(), drag.impulses(), fluid.density, dt); });
+        worstImbalance_ = std::max(worstImbalance_, b.relativeError());
+        momentumLog << runTime_.value() << ',' << phase << ',' << b.grains << ',' << b.fluid << ','
+                    << b.relativeError() << ','
+                    << flow.bedShearStress() / (uStar * uStar) << endl;
+    };
+
+    // Spin-up: the grains are held; in twoWay their drag acts on the flow already.
+    const long spinUpSteps = std::lround(s_.coupling.spinUpTime / fluidStep);
+    const Clock::time_point start = Clock::now();
+    Clock::time_point lastReport = start;
+    for (long k = 0; k < spinUpSteps; ++k)
+    {
+        ++runTime_;
+        exchangeClock_.time([&] { exchange.interpolate(sim.particles(), fluidVelocity); });
+        if (twoWay)
+        {
+            // The held grains' drag, without disturbing the forces the next DEM step starts from.
+            auto& force = sim.particles().force;
+            const std::vector<dem::Vec<D>> kept(force.begin(), force.end());
+            drag.clearImpulses();
+            drag.apply(sim, &monitor.entrained());
+            std::copy(kept.begin(), kept.end(), force.begin());
+            exchangeMomentum("spinUp", demStep); // impulses of one DEM step: the force itself
+        }
+        fluidClock_.time([&] { flow.solve(); });
+        runTime_.write();
+        if (Clock::now() - lastReport > std::chrono::seconds(10) || k + 1 == spinUpSteps)
+        {
+            lastReport = Clock::now();
+            Info << "Spin-up: t = " << runTime_.timeName() << " s of "
+                 << s_.coupling.spinUpTime << " s, bed shear stress / u*^2 = "
+                 << format(flow.bedShearStress() / (uStar * uStar), 4).c_str() << endl;
+        }
+    }
+    const double releaseTime = runTime_.value();
+    const double shearAtRelease = flow.bedShearStress() / (uStar * uStar);
+    output_.setTimeOffset(releaseTime);
+    sim.setTime(0.0, 0);
+    Info << "Release at t = " << runTime_.timeName() << " s (bed shear stress / u*^2 = "
+         << format(shearAtRelease, 4).c_str() << "); observation window " << window_ << " s"
+         << endl;
+
+    const long fluidSteps = static_cast<long>(std::ceil(window_ / fluidStep - 1e-9));
+    bool stoppedEarly = false;
+    output_.maybeWrite(sim, drag, monitor, bed.zeroPlane, true);
+    for (long k = 0; k < fluidSteps && !stoppedEarly; ++k)
+    {
+        ++runTime_;
+        exchangeClock_.time([&] { exchange.interpolate(sim.particles(), fluidVelocity); });
+        drag.clearImpulses();
+        demClock_.time(
+            [&]
+            {
+                for (int sub = 0; sub < interval; ++sub)
+                {
+                    sim.step();
+                    output_.maybeWrite(sim, drag, monitor, bed.zeroPlane);
+                    if (monitor.check(sim) > 0 && stopAfter_ > 0 &&
+                        static_cast<long>(monitor.events().size()) >= stopAfter_)
+                    {
+                        stoppedEarly = k + 1 < fluidSteps || sub + 1 < interval;
+                        break;
+                    }
+                }
+            });
+        exchangeMomentum("release", fluidStep);
+        fluidClock_.time([&] { flow.solve(); });
+        runTime_.write();
+        if (Clock::now() - lastReport > std::chrono::seconds(10))
+        {
+            lastReport = Clock::now();
+            const double done = sim.time() / window_;
+            const double wall = secondsSince(start);
+            Info << "t = " << format(sim.time()).c_str() << " s after release ("
+                 << format(100 * done, 3).c_str() << " %), bed shear stress / u*^2 = "
+                 << format(flow.bedShearStress() / (uStar * uStar), 4).c_str() << ", entrained "
+                 << monitor.events().size() << ", bonds broken " << sim.bondsBroken()
+                 << "; wall " << format(wall, 3).c_str() << " s" << endl;
+        }
+    }
+    output_.maybeWrite(sim, drag, monitor, bed.zeroPlane, true);
+    runTime_.writeNow();
+
+    RunFigures f;
+    f.uStar = uStar;
+    f.simulatedTime = sim.time();
+    f.wallTime = secondsSince(start);
+    f.bondsBroken = sim.bondsBroken();
+    f.grains = bed.grains;
+    f.crustGrains = bed.crustGrains;
+    f.bonds = bed.bonds;
+    f.timeStep = sim.timeStep();
+    f.stiffnessScale = s_.numerics.stiffnessScale;
+    f.surfaceHeight = bed.surfaceHeight;
+    f.zeroPlane = bed.zeroPlane;
+    f.dimension = D;
+    f.stoppedEarly = stoppedEarly;
+    f.coupling = name(s_.coupling.mode);
+    f.couplingInterval = interval;
+    f.fluidTimeStep = fluidStep;
+    f.spinUpTime = releaseTime - runTime_.startTime().value();
+    f.bedShearRatio = shearAtRelease;
+    f.momentumImbalance = worstImbalance_;
+    f.wallTimeDem = demClock_.seconds();
+    f.wallTimeFluid = fluidClock_.seconds();
+    f.wallTimeExchange = exchangeClock_.seconds();
+    const std::string out = caseDir_ + "/postProcessing/entrainment";
+    writeTakeoffCsv<D>(out + "/takeoff.csv", monitor.events());
+    writeRunSummary<D>(out + "/summary.json", monitor.events(), f);
+    Info << "Entrained " << monitor.events().size() << " grains in " << format(sim.time()).c_str()
+         << " s after release";
+    if (!monitor.events().empty())
+    {
+        Info << ", response time " << format(monitor.events().front().time).c_str() << " s";
+    }
+    Info << ", bonds broken " << sim.bondsBroken() << endl
+         << "Wall time " << format(f.wallTime, 3).c_str() << " s: DEM "
+         << format(f.wallTimeDem, 3).c_str() << " s, fluid " << format(f.wallTimeFluid, 3).c_str()
+         << " s, exchange " << format(f.wallTimeExchange, 3).c_str() << " s";
+    if (twoWay)
+    {
+        Info << "; momentum exchanged to a relative " << worstImbalance_ << " at worst";
+    }
+    Info << endl << "Wrote " << out.c_str() << "/takeoff.csv, summary.json and momentum.csv" << endl;
+}
+
+} // namespace entrain
