@@ -53,6 +53,23 @@ void NeighbourList<D>::binGrains(const Particles<D>& p, const Box<D>& box, doubl
         }
         cellSize_[a] = box.length[a] / cells_[a];
     }
+    // Along y the cells cover only the grains' range, not the box: a bed fills the bottom of a
+    // tall box, and a lone grain in a tall 3D box would otherwise cost a sweep over millions of
+    // empty cells at every rebuild.
+    origin_ = 0.0;
+    if (!p.position.empty())
+    {
+        double low = p.position[0][verticalAxis], high = low;
+        for (const auto& x : p.position)
+        {
+            low = std::min(low, x[verticalAxis]);
+            high = std::max(high, x[verticalAxis]);
+        }
+        origin_ = low;
+        cells_[verticalAxis] = std::max(
+            1, std::min(cells_[verticalAxis], static_cast<int>((high - low) / cutoff) + 1));
+        cellSize_[verticalAxis] = std::max(cutoff, (high - low) / cells_[verticalAxis]);
+    }
     int nCells = 1;
     for (int a = 0; a < D; ++a)
     {
@@ -68,7 +85,8 @@ void NeighbourList<D>::binGrains(const Particles<D>& p, const Box<D>& box, doubl
         int stride = 1;
         for (int a = 0; a < D; ++a)
         {
-            int k = static_cast<int>(p.position[i][a] / cellSize_[a]);
+            const double from = a == verticalAxis ? origin_ : 0.0;
+            int k = static_cast<int>((p.position[i][a] - from) / cellSize_[a]);
             k = std::clamp(k, 0, cells_[a] - 1); // wrapped grains sit in range; walls clamp y
             c += k * stride;
             stride *= cells_[a];

@@ -45,6 +45,7 @@ public:
 private:
     std::array<int, D> cells_{};
     std::array<double, D> cellSize_{};
+    double origin_ = 0.0; // [m] y of the lowest cell's bottom (the lowest grain's centre)
     std::vector<int> cellStart_;
     std::vector<int> cellGrains_;
     std::vector<int> grainCell_;

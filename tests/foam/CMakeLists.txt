@@ -67,3 +67,23 @@ foreach(_tool createBed entrainFoam)
       TIMEOUT 120)
   endforeach()
 endforeach()
+
+# A grain falling in still air through the coupled modes' parts (tests/foam/fallingGrain): its
+# speed reaches the Schiller–Naumann terminal velocity within 2 % (oneWay, 2D and 3D), and in
+# twoWay its speed relative to the air does, with the momentum exchanged to 1e-10.
+add_executable(terminalVelocity fallingGrain/terminalVelocity.C)
+target_link_libraries(terminalVelocity PRIVATE foamCoupling)
+target_compile_options(terminalVelocity PRIVATE ${ENTRAIN_CXX_WARNINGS})
+set_target_properties(terminalVelocity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+foreach(_dim 2 3)
+  foreach(_mode oneWay twoWay)
+    add_test(NAME foam.fallingGrain.${_dim}D.${_mode}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fallingGrain/testFallingGrain
+                     $<TARGET_FILE:terminalVelocity> ${CMAKE_CURRENT_SOURCE_DIR}/fallingGrain
+                     ${CMAKE_CURRENT_BINARY_DIR} ${_dim} ${_mode})
+    set_tests_properties(foam.fallingGrain.${_dim}D.${_mode} PROPERTIES
+      LABELS foam
+      ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR};PATH=/usr/bin:/bin:$ENV{PATH}"
+      TIMEOUT 300)
+  endforeach()
+endforeach()
