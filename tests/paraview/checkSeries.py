@@ -31,13 +31,15 @@ def check(ok, message):
 
 def pvdTimes(path):
     try:
-        return [float(d.get("timestep")) for d in ET.parse(path).getroot().findall("Collection/DataSet")]
+        sets = ET.parse(path).getroot().findall("Collection/DataSet")
+        return [float(d.get("timestep")) for d in sets]
     except (OSError, ET.ParseError, TypeError, ValueError) as e:
         sys.exit("checkSeries: FAIL cannot read the times of %s: %s" % (path, e))
 
 
 def sameTimes(a, b):
-    return len(a) == len(b) and all(math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-15) for x, y in zip(a, b))
+    close = (math.isclose(x, y, rel_tol=1e-9, abs_tol=1e-15) for x, y in zip(a, b))
+    return len(a) == len(b) and all(close)
 
 
 def arrays(fields, expected, where):
@@ -48,7 +50,8 @@ def arrays(fields, expected, where):
         if not check(a is not None, "%s: no array '%s'" % (where, name)):
             continue
         check(a.GetNumberOfComponents() == components,
-              "%s: '%s' has %d components, not %d" % (where, name, a.GetNumberOfComponents(), components))
+              "%s: '%s' has %d components, not %d"
+              % (where, name, a.GetNumberOfComponents(), components))
         values = vtk_to_numpy(a)
         check(np.all(np.isfinite(values)), "%s: '%s' has non-finite values" % (where, name))
         out[name] = values
@@ -69,12 +72,15 @@ check(bed["bonds"] > 0, "the case has no bonds: the bond checks would prove noth
 grains = pv.PVDReader(FileName=os.path.join(case, "VTK", "particles.pvd"))
 bonds = pv.PVDReader(FileName=os.path.join(case, "VTK", "bonds.pvd"))
 times = pvdTimes(os.path.join(case, "VTK", "particles.pvd"))
-check(len(times) >= 2, "particles.pvd lists %d data sets, expected the start and later writes" % len(times))
+check(len(times) >= 2,
+      "particles.pvd lists %d data sets, expected the start and later writes" % len(times))
 check(sameTimes(list(grains.TimestepValues), times),
-      "ParaView sees the times %s in particles.pvd, the file lists %s" % (list(grains.TimestepValues), times))
+      "ParaView sees the times %s in particles.pvd, the file lists %s"
+      % (list(grains.TimestepValues), times))
 check(sameTimes(list(bonds.TimestepValues), pvdTimes(os.path.join(case, "VTK", "bonds.pvd"))),
       "ParaView's times of bonds.pvd differ from the file's")
-check(sameTimes(list(bonds.TimestepValues), times), "bonds.pvd and particles.pvd list different times")
+check(sameTimes(list(bonds.TimestepValues), times),
+      "bonds.pvd and particles.pvd list different times")
 
 grainArrays = {"radius": 1, "velocity": 3, "angularVelocity": 3, "group": 1, "exposed": 1,
                "entrained": 1, "id": 1, "rank": 1}
@@ -88,7 +94,8 @@ for t in times:
     b = sm.Fetch(bonds)
     where = "particles at t = %g" % t
     check(g.GetNumberOfPoints() == bed["grains"],
-          "%s: %d points, bedSummary.json has %d grains" % (where, g.GetNumberOfPoints(), bed["grains"]))
+          "%s: %d points, bedSummary.json has %d grains"
+          % (where, g.GetNumberOfPoints(), bed["grains"]))
     check(g.GetNumberOfVerts() == g.GetNumberOfPoints(),
           "%s: %d vertices for %d points" % (where, g.GetNumberOfVerts(), g.GetNumberOfPoints()))
     a = arrays(g.GetPointData(), grainArrays, where)
@@ -98,14 +105,16 @@ for t in times:
         r = a["radius"]
         lo, hi = 0.5 * bed["diameter"] * (1 - spread / 2), 0.5 * bed["diameter"] * (1 + spread / 2)
         check(np.all((r >= lo * (1 - 1e-9)) & (r <= hi * (1 + 1e-9))),
-              "%s: radii in [%g, %g], outside d(1 +- spread/2)/2 = [%g, %g]" % (where, r.min(), r.max(), lo, hi))
+              "%s: radii in [%g, %g], outside d(1 +- spread/2)/2 = [%g, %g]"
+              % (where, r.min(), r.max(), lo, hi))
     if "group" in a:
         check(set(np.unique(a["group"])) <= {0, 1}, "%s: groups other than 0, 1" % where)
         check(int(np.sum(a["group"] == 1)) == bed["crustGrains"],
               "%s: %d grains of group 1, bedSummary.json has %d crust grains"
               % (where, int(np.sum(a["group"] == 1)), bed["crustGrains"]))
     if "exposed" in a:
-        check(np.all((a["exposed"] >= 0) & (a["exposed"] <= 1)), "%s: exposed outside [0, 1]" % where)
+        check(np.all((a["exposed"] >= 0) & (a["exposed"] <= 1)),
+              "%s: exposed outside [0, 1]" % where)
     if "entrained" in a:
         check(set(np.unique(a["entrained"])) <= {0, 1}, "%s: entrained not 0/1" % where)
     if "id" in a:
@@ -113,20 +122,24 @@ for t in times:
         check(len(np.unique(ids)) == len(ids), "%s: repeated ids" % where)
         if firstIds is None:
             firstIds = ids
-        check(np.array_equal(ids, firstIds), "%s: the grain ids differ from the first time's" % where)
+        check(np.array_equal(ids, firstIds),
+              "%s: the grain ids differ from the first time's" % where)
 
     where = "bonds at t = %g" % t
     lines = b.GetNumberOfLines()
     lineCounts.append(lines)
-    check(b.GetNumberOfCells() == lines, "%s: %d cells, %d of them lines" % (where, b.GetNumberOfCells(), lines))
-    check(b.GetNumberOfPoints() == 2 * lines, "%s: %d points for %d lines" % (where, b.GetNumberOfPoints(), lines))
+    check(b.GetNumberOfCells() == lines,
+          "%s: %d cells, %d of them lines" % (where, b.GetNumberOfCells(), lines))
+    check(b.GetNumberOfPoints() == 2 * lines,
+          "%s: %d points for %d lines" % (where, b.GetNumberOfPoints(), lines))
     c = arrays(b.GetCellData(), bondArrays, where)
     # A bond breaks when sigma > sigma_c or tau > tau_c, so the intact ones written are at most 1;
     # sigma (the largest tensile stress) is negative in a bond under compression, tau >= 0.
     for name, low in (("sigmaRatio", -math.inf), ("tauRatio", 0.0)):
         if name in c:
             check(np.all((c[name] >= low) & (c[name] <= 1 + 1e-9)),
-                  "%s: %s in [%g, %g], not in [%g, 1]" % (where, name, c[name].min(), c[name].max(), low))
+                  "%s: %s in [%g, %g], not in [%g, 1]"
+                  % (where, name, c[name].min(), c[name].max(), low))
     # The first end of each line is the first grain's centre, as in the particles of that time.
     ends = vtk_to_numpy(b.GetPoints().GetData())[0::2]
     if lines and len(positions):
@@ -135,8 +148,10 @@ for t in times:
               "%s: a bond starts %g m from the nearest grain centre" % (where, gap.max()))
 
 check(lineCounts[0] == bed["bonds"],
-      "bonds at the wind's start: %d lines, bedSummary.json has %d bonds" % (lineCounts[0], bed["bonds"]))
-check(all(x >= y for x, y in zip(lineCounts, lineCounts[1:])), "the number of intact bonds grows: %s" % lineCounts)
+      "bonds at the wind's start: %d lines, bedSummary.json has %d bonds"
+      % (lineCounts[0], bed["bonds"]))
+check(all(x >= y for x, y in zip(lineCounts, lineCounts[1:])),
+      "the number of intact bonds grows: %s" % lineCounts)
 check(lineCounts[-1] == run["bonds"] - run["bondsBroken"],
       "bonds at the end: %d lines, summary.json has %d bonds of which %d broken"
       % (lineCounts[-1], run["bonds"], run["bondsBroken"]))
@@ -156,8 +171,10 @@ if check(os.path.isfile(png), "renderBed wrote no %s" % png):
     colours, counts = np.unique(pixels, axis=0, return_counts=True)
     check(len(colours) >= 3, "%s has %d distinct colours: no grains drawn" % (png, len(colours)))
     background = counts[np.all(colours == 255, axis=1)].sum() / len(pixels)
-    check(background < 0.5, "%s is %.0f %% background: the bed does not fill the view" % (png, 100 * background))
-    print("checkSeries: %s %dx%d, %d colours, %.0f %% background" % (png, w, h, len(colours), 100 * background))
+    check(background < 0.5,
+          "%s is %.0f %% background: the bed does not fill the view" % (png, 100 * background))
+    print("checkSeries: %s %dx%d, %d colours, %.0f %% background"
+          % (png, w, h, len(colours), 100 * background))
 
 if failures:
     print("checkSeries: %d failed checks" % len(failures))
