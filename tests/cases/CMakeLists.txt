@@ -9,3 +9,6 @@ add_test(NAME case.sandBed.restart COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testResta
 set_tests_properties(case.sandBed.restart PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME case.sandBed.extremes COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testExtremes ${CMAKE_SOURCE_DIR})
 set_tests_properties(case.sandBed.extremes PROPERTIES LABELS case TIMEOUT 600)
+add_test(NAME case.channelFlow.logLaw
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testChannelFlow ${CMAKE_SOURCE_DIR})
+set_tests_properties(case.channelFlow.logLaw PROPERTIES LABELS case TIMEOUT 300)
