@@ -222,7 +222,8 @@ void writeBedGeometry(const std::string& path, const dem::BedSummary& summary, c
        << "zeroPlane  " << summary.zeroPlane << ";\n"
        << "top        " << sim.box().length[dem::verticalAxis] << ";\n"
        << "diameter   " << d << ";\n"
-       << "roughness  " << s.roughnessLength() << ";\n";
+       << "z0         " << s.roughnessLength() << ";\n"
+       << "kappa      " << s.wind.kappa << ";\n";
     try
     {
         replaceFile(path, os.str());

@@ -56,7 +56,8 @@ void writeBedSummary(const std::string& path, const dem::BedSummary& summary, co
 // Writes constant/bedGeometry, the bed's extent as an OpenFOAM dictionary that a coupled case's
 // system/blockMeshDict includes to make the wind's channel: length (x), width (z: the 3D bed's
 // spanwise length, or one diameter, the monolayer's depth, in 2D), zeroPlane (y0, the bed wall),
-// top (the box's height), diameter and roughness (z0), all in m.
+// top (the box's height), diameter and z0 (the roughness length) in m, and kappa: what the case's
+// blockMeshDict and its bed wall's nutkAtmRoughWallFunction (0/nut) read.
 template <int D>
 void writeBedGeometry(const std::string& path, const dem::BedSummary& summary, const CaseSettings& s,
                       const dem::Simulation<D>& sim);

@@ -190,6 +190,14 @@ void WindFlow::correctPressure(Foam::fvVectorMatrix& UEqn)
     fvOptions_.correct(U_);
 }
 
+double WindFlow::courantNumber() const
+{
+    // Half the sum of |face flux| over a cell, per cell volume, times the step.
+    const Foam::scalarField outflow(Foam::fvc::surfaceSum(Foam::mag(phi_))().primitiveField());
+    const double rate = 0.5 * Foam::gMax(outflow / mesh_.V().field());
+    return rate * mesh_.time().deltaTValue();
+}
+
 double WindFlow::bedShearStress() const
 {
     using namespace Foam;

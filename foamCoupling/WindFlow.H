@@ -57,6 +57,9 @@ public:
     // iterations of momentum predictor, pressure correctors and turbulence update.
     void solve();
 
+    // The largest Courant number of the cells at the current time step.
+    double courantNumber() const;
+
     // [m^2/s^2] the plan average of the kinematic shear stress on the bed wall (nuEff dU/dn).
     double bedShearStress() const;
     // Scales the flow as a rough-wall flow scales with u*: U, phi by r, p and k by r^2, epsilon

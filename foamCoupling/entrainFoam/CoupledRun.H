@@ -92,9 +92,26 @@ inline void runFluidOnly(const CaseSettings& s, Foam::Time& runTime)
          << format(flow.top()).c_str() << " m, body force "
          << format(flow.bodyForce()).c_str() << " m/s^2 (u* = " << s.wind.uStar << " m/s)"
          << endl;
+    // With adjustTimeStep the step follows maxCo (and maxDeltaT) of the controlDict as in
+    // OpenFOAM's transient solvers: cut to the Courant limit at once, grown by at most 20 %.
+    const Foam::dictionary& control = runTime.controlDict();
+    const bool adjust = control.getOrDefault<bool>("adjustTimeStep", false);
+    const double maxCo = control.getOrDefault<double>("maxCo", 1.0);
+    const double maxStep = control.getOrDefault<double>("maxDeltaT", Foam::GREAT);
+    if (adjust && flow.courantNumber() > Foam::SMALL)
+    {
+        runTime.setDeltaT(std::min(maxCo * runTime.deltaTValue() / flow.courantNumber(),
+                                   std::min(runTime.deltaTValue(), maxStep)));
+    }
     const Clock::time_point start = Clock::now();
     while (runTime.run())
     {
+        if (adjust)
+        {
+            const double room = maxCo / (flow.courantNumber() + Foam::SMALL);
+            const double factor = std::min(std::min(room, 1.0 + 0.1 * room), 1.2);
+            runTime.setDeltaT(std::min(factor * runTime.deltaTValue(), maxStep));
+        }
         ++runTime;
         flow.solve();
         runTime.write();

@@ -12,3 +12,7 @@ set_tests_properties(case.sandBed.extremes PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME case.channelFlow.logLaw
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testChannelFlow ${CMAKE_SOURCE_DIR})
 set_tests_properties(case.channelFlow.logLaw PROPERTIES LABELS case TIMEOUT 300)
+add_test(NAME case.channelFlow.matchesPimpleFoam
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testFluidMatchesPimpleFoam ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE:entrainFoam>)
+set_tests_properties(case.channelFlow.matchesPimpleFoam PROPERTIES LABELS case TIMEOUT 300)
