@@ -224,6 +224,11 @@ void writeBedGeometry(const std::string& path, const dem::BedSummary& summary, c
        << "diameter   " << d << ";\n"
        << "z0         " << s.roughnessLength() << ";\n"
        << "kappa      " << s.wind.kappa << ";\n";
+    if (s.coupling.coupled())
+    {
+        os << "channelTop " << summary.zeroPlane + s.coupling.channelHeight * d
+           << "; // coupling/channelHeight above the zero plane\n";
+    }
     try
     {
         replaceFile(path, os.str());

@@ -57,7 +57,8 @@ void writeBedSummary(const std::string& path, const dem::BedSummary& summary, co
 // system/blockMeshDict includes to make the wind's channel: length (x), width (z: the 3D bed's
 // spanwise length, or one diameter, the monolayer's depth, in 2D), zeroPlane (y0, the bed wall),
 // top (the box's height), diameter and z0 (the roughness length) in m, and kappa: what the case's
-// blockMeshDict and its bed wall's nutkAtmRoughWallFunction (0/nut) read.
+// blockMeshDict and its bed wall's nutkAtmRoughWallFunction (0/nut) read; in the coupled modes
+// also channelTop, coupling/channelHeight diameters above the zero plane: the wind's top.
 template <int D>
 void writeBedGeometry(const std::string& path, const dem::BedSummary& summary, const CaseSettings& s,
                       const dem::Simulation<D>& sim);

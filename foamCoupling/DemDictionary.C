@@ -53,7 +53,7 @@ const Keys bedKeys{"grains",
 const Keys fluidKeys{"density", "kinematicViscosity"};
 const Keys windKeys{"uStar",          "kappa",     "roughness",
                     "zeroPlaneDepth", "dragModel", "exposureInterval"};
-const Keys couplingKeys{"mode", "interval", "spinUpTime", "initialFlow"};
+const Keys couplingKeys{"mode", "interval", "spinUpTime", "initialFlow", "channelHeight"};
 const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin"};
 const Keys topKeys{"dimension", "particles", "contact",  "crust",   "bed",
                    "fluid",     "wind",      "coupling", "numerics"};
@@ -552,7 +552,13 @@ CouplingSettings readCouplingSettings(const Foam::dictionary& coupling)
         c.interval = static_cast<int>(s.integer("interval", 0, 1000000));
         c.spinUpTime = s.number("spinUpTime");
         c.logLawStart = s.choice("initialFlow", {"logLaw", "fields"}) == 0;
-        s.check([&] { dem::requireInRange(s.qualified("spinUpTime"), c.spinUpTime, 0.0, HUGE_VAL); });
+        c.channelHeight = s.number("channelHeight");
+        s.check(
+            [&]
+            {
+                dem::requireInRange(s.qualified("spinUpTime"), c.spinUpTime, 0.0, HUGE_VAL);
+                dem::requirePositive(s.qualified("channelHeight"), c.channelHeight);
+            });
     }
     return c;
 }

@@ -16,3 +16,8 @@ add_test(NAME case.channelFlow.matchesPimpleFoam
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testFluidMatchesPimpleFoam ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:entrainFoam>)
 set_tests_properties(case.channelFlow.matchesPimpleFoam PROPERTIES LABELS case TIMEOUT 300)
+foreach(_mode oneWay twoWay)
+  add_test(NAME case.coupled.${_mode}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCoupledRun ${CMAKE_SOURCE_DIR} ${_mode})
+  set_tests_properties(case.coupled.${_mode} PROPERTIES LABELS case TIMEOUT 600)
+endforeach()
