@@ -53,6 +53,32 @@ public:
     MomentumBalance deposit(const dem::Particles<D>& p, const std::vector<dem::Vec<D>>& impulse,
                             double fluidDensity, double dt);
 
+    // The explicit source's stiffness: the largest, over the cells, of dt sum_i K_i / (rho_f V_c)
+    // with K_i = m_i f(Re_i) / T_i the drag coefficient [kg/s] of each grain given by dragRate
+    // (0 for grains that feel no wind) at the cells of the last interpolate. The flow's
+    // velocity in a cell relaxes by this fraction per step under the grains' drag: explicit
+    // Euler is monotone below 1 and unstable above 2.
+    template <class DragRate>
+    double sourceStiffness(const dem::Particles<D>& p, DragRate&& dragRate, double fluidDensity,
+                           double dt) const
+    {
+        std::vector<double> rate(flow_.mesh().nCells(), 0.0);
+        for (std::size_t i = 0; i < p.size() && i < cell_.size(); ++i)
+        {
+            if (cell_[i] >= 0)
+            {
+                rate[cell_[i]] += dragRate(i);
+            }
+        }
+        double worst = 0.0;
+        const Foam::scalarField& volume = flow_.mesh().V();
+        for (std::size_t c = 0; c < rate.size(); ++c)
+        {
+            worst = std::max(worst, rate[c] * dt / (fluidDensity * volume[c]));
+        }
+        return worst;
+    }
+
     // The cell of each grain after interpolate or deposit.
     const std::vector<Foam::label>& cells() const { return cell_; }
     // Cell searches that needed the octree (the cached cell and its neighbours missed).

@@ -280,6 +280,47 @@ template <int D> void CoupledRun<D>::run()
          << format(shearAtRelease, 4).c_str() << "); observation window " << window_ << " s"
          << endl;
 
+    if (twoWay)
+    {
+        // The explicit reaction's stability (docs/coupling.md): the drag coefficient of every
+        // grain that feels the wind, at the slip of the held bed.
+        exchange.interpolate(sim.particles(), fluidVelocity);
+        auto& force = sim.particles().force;
+        const std::vector<dem::Vec<D>> kept(force.begin(), force.end());
+        drag.apply(sim, &monitor.entrained()); // exposure and relaxation times
+        std::copy(kept.begin(), kept.end(), force.begin());
+        const auto& p = sim.particles();
+        const double stiffness = exchange.sourceStiffness(
+            p,
+            [&](std::size_t i)
+            {
+                if (!drag.feelsWind(i, &monitor.entrained()))
+                {
+                    return 0.0;
+                }
+                const double slip = (fluidVelocity[i] - p.velocity[i]).norm();
+                const double re = 2.0 * p.radius[i] * slip / fluid.kinematicViscosity;
+                return p.mass[i] * dem::drag::schillerNaumann(re) / drag.relaxationTime(i);
+            },
+            fluid.density, fluidStep);
+        Info << "Two-way source stiffness: the grains' drag relaxes the flow of their cells by "
+             << format(stiffness, 3).c_str() << " per fluid step (explicit: monotone below 1, "
+             << "unstable above 2)" << endl;
+        if (stiffness > 2.0)
+        {
+            std::ostringstream msg;
+            msg << "the grains' drag would relax the flow of their cells by " << stiffness
+                << " per fluid step, beyond the explicit reaction's limit of 2: shorten deltaT "
+                   "in system/controlDict (to below "
+                << fluidStep * 1.0 / stiffness << " s) or coarsen the cells at the bed";
+            throw dem::NumericalError(msg.str());
+        }
+        if (stiffness > 1.0)
+        {
+            Info << "Warning: above 1 the flow of the bed cells overshoots each step; a deltaT "
+                 << "below " << format(fluidStep / stiffness, 3).c_str() << " s avoids it" << endl;
+        }
+    }
     const long fluidSteps = static_cast<long>(std::ceil(window_ / fluidStep - 1e-9));
     bool stoppedEarly = false;
     output_.maybeWrite(sim, drag, monitor, bed.zeroPlane, true);
