@@ -21,3 +21,7 @@ foreach(_mode oneWay twoWay)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCoupledRun ${CMAKE_SOURCE_DIR} ${_mode})
   set_tests_properties(case.coupled.${_mode} PROPERTIES LABELS case TIMEOUT 600)
 endforeach()
+add_test(NAME case.channelFlow.entrainFoamLogLaw
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testEntrainFoamChannel ${CMAKE_SOURCE_DIR}
+                 $<TARGET_FILE:entrainFoam>)
+set_tests_properties(case.channelFlow.entrainFoamLogLaw PROPERTIES LABELS case TIMEOUT 300)
