@@ -21,6 +21,12 @@ foreach(_mode oneWay twoWay)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCoupledRun ${CMAKE_SOURCE_DIR} ${_mode})
   set_tests_properties(case.coupled.${_mode} PROPERTIES LABELS case TIMEOUT 600)
 endforeach()
+add_test(NAME case.coupled.twoWay3D
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCoupledRun ${CMAKE_SOURCE_DIR} twoWay 3)
+set_tests_properties(case.coupled.twoWay3D PROPERTIES LABELS case TIMEOUT 600)
+add_test(NAME case.coupled.refusesUnstableStep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCoupledRun ${CMAKE_SOURCE_DIR} twoWay 3 refuse)
+set_tests_properties(case.coupled.refusesUnstableStep PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME case.channelFlow.entrainFoamLogLaw
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testEntrainFoamChannel ${CMAKE_SOURCE_DIR}
                  $<TARGET_FILE:entrainFoam>)
