@@ -16,7 +16,7 @@
 //   wind { uStar; kappa; roughness; zeroPlaneDepth; dragModel schillerNaumann;
 //          exposureInterval; }    m/s, -, [d], [d], -, DEM steps
 //   coupling { mode prescribed|oneWay|twoWay; }   the other keys only with oneWay/twoWay:
-//            { interval; spinUpTime; initialFlow logLaw|fields; channelHeight; }
+//            { interval; spinUpTime; initialFlow logLaw|fields|spinUp; channelHeight; }
 //                                                        DEM steps, s, -, [d] above the zero plane
 //   numerics { stiffnessScale; timeStepFactor; skin; }                          -, -, [d]
 #pragma once
@@ -64,7 +64,14 @@ struct CouplingSettings
     CouplingMode mode = CouplingMode::prescribed;
     int interval = 0;          // [DEM steps] per fluid step; 0: from the two time steps
     double spinUpTime = 0.0;   // [s] the flow alone, grains held, before they are released
-    bool logLawStart = true;   // initialFlow logLaw: start the flow from the log law
+    // initialFlow: the flow's start. logLaw: the log law of a rough wall; fields: the start
+    // time's fields; spinUp: the flow an earlier run spun up (constant/spinUp/), scaled to u*.
+    enum class InitialFlow
+    {
+        logLaw,
+        fields,
+        spinUp
+    } initialFlow = InitialFlow::logLaw;
     double channelHeight = 120; // [d] the wind's channel above the zero plane (bedGeometry)
     bool coupled() const { return mode != CouplingMode::prescribed; }
     bool twoWay() const { return mode == CouplingMode::twoWay; }

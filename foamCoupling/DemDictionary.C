@@ -551,7 +551,8 @@ CouplingSettings readCouplingSettings(const Foam::dictionary& coupling)
     {
         c.interval = static_cast<int>(s.integer("interval", 0, 1000000));
         c.spinUpTime = s.number("spinUpTime");
-        c.logLawStart = s.choice("initialFlow", {"logLaw", "fields"}) == 0;
+        c.initialFlow = static_cast<CouplingSettings::InitialFlow>(
+            s.choice("initialFlow", {"logLaw", "fields", "spinUp"}));
         c.channelHeight = s.number("channelHeight");
         s.check(
             [&]

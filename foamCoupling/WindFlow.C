@@ -217,6 +217,66 @@ double WindFlow::bedShearStress() const
     return total > 0 ? force / total : 0.0;
 }
 
+namespace
+{
+// The fields of the flow that save and load keep, with the power of u* each scales with.
+struct KeptField
+{
+    const char* name;
+    int power;
+};
+constexpr KeptField keptScalars[] = {{"p", 2}, {"k", 2}, {"epsilon", 3}, {"omega", 1}, {"nut", 1}};
+
+template <class Field>
+void saveCopy(const Field& field, const Foam::word& folder)
+{
+    // Under constant/: an object in any other folder but system/ is written to the current time.
+    const Foam::Time& time = field.db().time();
+    Field copy(Foam::IOobject(field.name(), time.constant(), folder, field.db(),
+                              Foam::IOobject::NO_READ, Foam::IOobject::NO_WRITE, false),
+               field);
+    copy.write();
+}
+
+template <class Field> void loadInto(Field& field, const Foam::word& folder, double factor)
+{
+    const Foam::Time& time = field.db().time();
+    const Field stored(Foam::IOobject(field.name(), time.constant(), folder, field.db(),
+                                      Foam::IOobject::MUST_READ, Foam::IOobject::NO_WRITE, false),
+                       field.mesh());
+    field == stored * factor;
+}
+} // namespace
+
+void WindFlow::save(const Foam::word& folder) const
+{
+    saveCopy(U_, folder);
+    saveCopy(phi_, folder);
+    const Foam::objectRegistry& registry = mesh_;
+    for (const KeptField& f : keptScalars)
+    {
+        if (registry.foundObject<Foam::volScalarField>(f.name))
+        {
+            saveCopy(registry.lookupObject<Foam::volScalarField>(f.name), folder);
+        }
+    }
+}
+
+void WindFlow::load(const Foam::word& folder, double r)
+{
+    loadInto(U_, folder, r);
+    loadInto(phi_, folder, r);
+    const Foam::objectRegistry& registry = mesh_;
+    for (const KeptField& f : keptScalars)
+    {
+        if (registry.foundObject<Foam::volScalarField>(f.name))
+        {
+            loadInto(registry.lookupObjectRef<Foam::volScalarField>(f.name), folder,
+                     std::pow(r, f.power));
+        }
+    }
+}
+
 void WindFlow::scale(double r)
 {
     using namespace Foam;

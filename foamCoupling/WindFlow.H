@@ -62,6 +62,11 @@ public:
 
     // [m^2/s^2] the plan average of the kinematic shear stress on the bed wall (nuEff dU/dn).
     double bedShearStress() const;
+    // The flow's fields (U, p, phi and the turbulence model's) into <case>/constant/folder, and
+    // back from it multiplied as scale() does by r: a spun-up flow kept for later runs.
+    void save(const Foam::word& folder) const;
+    void load(const Foam::word& folder, double r);
+
     // Scales the flow as a rough-wall flow scales with u*: U, phi by r, p and k by r^2, epsilon
     // by r^3, omega and nut by r (a flow spun up at one u* starts the next trial near steady).
     void scale(double r);

@@ -23,11 +23,14 @@
 #include "TextOutput.H"
 #include "WindFlow.H"
 
+#include "IFstream.H"
 #include "OFstream.H"
 #include "Time.H"
 
 #include <chrono>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -84,9 +87,15 @@ inline void runFluidOnly(const CaseSettings& s, Foam::Time& runTime)
     requireMesh(runTime);
     WindFlow flow(runTime);
     flow.setBodyForce(drivingForce(s.wind.uStar, flow.height()));
-    if (s.coupling.logLawStart)
+    if (s.coupling.initialFlow == CouplingSettings::InitialFlow::logLaw)
     {
         flow.setLogLaw(s.wind.uStar, s.wind.kappa, s.roughnessLength());
+    }
+    else if (s.coupling.initialFlow == CouplingSettings::InitialFlow::spinUp)
+    {
+        throw dem::InputError("coupling/initialFlow",
+                              "must be logLaw or fields with -fluidOnly (spinUp starts a run with "
+                              "grains from a spun-up flow), got spinUp");
     }
     Info << "Flow alone: channel " << format(flow.bottom()).c_str() << " to "
          << format(flow.top()).c_str() << " m, body force "
@@ -143,8 +152,65 @@ private:
     Stopwatch demClock_, fluidClock_, exchangeClock_;
     double worstImbalance_ = 0.0;
 
+    bool spinUpOnly_ = false;
+
     void writeFoamFile() const;
+    void saveSpinUp(const WindFlow& flow, double shearRatio) const;
+    void loadSpinUp(WindFlow& flow) const;
+
+public:
+    // Stop after the spin-up, which is kept in <case>/constant/spinUp/ (-spinUpOnly).
+    void stopAfterSpinUp() { spinUpOnly_ = true; }
 };
+
+// The spun-up flow of a run started from the log law or its fields, kept in <case>/constant/spinUp/
+// with its spinUpProperties (u*, mode, cells); initialFlow spinUp starts from it, scaled to the
+// run's u* (U by u*/u*_0, k by its square, ...), and spins up for its own spinUpTime, usually
+// shorter: a threshold search's trials then share one long spin-up.
+template <int D> void CoupledRun<D>::saveSpinUp(const WindFlow& flow, double shearRatio) const
+{
+    Foam::mkDir(caseDir_ + "/constant/spinUp");
+    flow.save("spinUp");
+    std::ostringstream os;
+    os << std::setprecision(17)
+       << "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n"
+       << "    object spinUpProperties;\n}\n"
+       << "// The flow of spinUp/, written by entrainFoam at the release of a run.\n"
+       << "uStar          " << s_.wind.uStar << ";\n"
+       << "mode           " << name(s_.coupling.mode) << ";\n"
+       << "cells          " << flow.mesh().nCells() << ";\n"
+       << "spinUpTime     " << s_.coupling.spinUpTime << ";\n"
+       << "bedShearRatio  " << shearRatio << ";\n";
+    replaceFile(caseDir_ + "/constant/spinUp/spinUpProperties", os.str());
+}
+
+template <int D> void CoupledRun<D>::loadSpinUp(WindFlow& flow) const
+{
+    const std::string path = caseDir_ + "/constant/spinUp/spinUpProperties";
+    if (!Foam::isFile(path))
+    {
+        throw dem::BedFileError(path, "does not exist: coupling/initialFlow spinUp starts from a "
+                                      "flow an earlier run spun up; run once with initialFlow "
+                                      "logLaw (entrainFoam -spinUpOnly does only that)");
+    }
+    Foam::IFstream in(path);
+    const Foam::dictionary kept(in);
+    const double uStar0 = kept.get<Foam::scalar>("uStar");
+    const Foam::word mode = kept.get<Foam::word>("mode");
+    const Foam::label cells = kept.get<Foam::label>("cells");
+    if (mode != name(s_.coupling.mode) || cells != flow.mesh().nCells() || !(uStar0 > 0))
+    {
+        std::ostringstream msg;
+        msg << "was spun up in mode " << mode << " on " << cells << " cells at u* = " << uStar0
+            << " m/s; this run is " << name(s_.coupling.mode) << " on " << flow.mesh().nCells()
+            << " cells: spin up again with initialFlow logLaw";
+        throw dem::BedFileError(path, msg.str());
+    }
+    const double r = s_.wind.uStar / uStar0;
+    flow.load("spinUp", r);
+    Foam::Info << "Flow from the spin-up at u* = " << uStar0 << " m/s, scaled by " << r
+               << Foam::endl;
+}
 
 template <int D> void CoupledRun<D>::writeFoamFile() const
 {
@@ -188,9 +254,14 @@ template <int D> void CoupledRun<D>::run()
     const double uStar = s_.wind.uStar;
     const double z0 = s_.roughnessLength();
     flow.setBodyForce(drivingForce(uStar, flow.height()));
-    if (s_.coupling.logLawStart)
+    const bool reuse = s_.coupling.initialFlow == CouplingSettings::InitialFlow::spinUp;
+    if (s_.coupling.initialFlow == CouplingSettings::InitialFlow::logLaw)
     {
         flow.setLogLaw(uStar, s_.wind.kappa, z0);
+    }
+    else if (reuse)
+    {
+        loadSpinUp(flow);
     }
     GrainFlowExchange<D> exchange(flow, sim.box(), z0);
     writeFoamFile();
@@ -274,6 +345,15 @@ template <int D> void CoupledRun<D>::run()
     }
     const double releaseTime = runTime_.value();
     const double shearAtRelease = flow.bedShearStress() / (uStar * uStar);
+    if (!reuse && spinUpSteps > 0)
+    {
+        saveSpinUp(flow, shearAtRelease);
+    }
+    if (spinUpOnly_)
+    {
+        Info << "Spin-up only: the flow is in " << caseDir_.c_str() << "/constant/spinUp/" << endl;
+        return;
+    }
     output_.setTimeOffset(releaseTime);
     sim.setTime(0.0, 0);
     Info << "Release at t = " << runTime_.timeName() << " s (bed shear stress / u*^2 = "

@@ -13,6 +13,7 @@
 //                  the continued run repeats the uninterrupted one exactly
 //
 //   -fluidOnly     coupled modes: the solved wind alone, startTime to endTime (no grains)
+//   -spinUpOnly    coupled modes: the spin-up alone, kept in spinUp/ for initialFlow spinUp
 //
 // coupling/mode prescribed is the paper's log-law wind; oneWay and twoWay solve the wind above the
 // bed with OpenFOAM (CoupledRun.H, docs/coupling.md).
@@ -184,6 +185,8 @@ int main(int argc, char* argv[])
     argList::addOption("stopAfter", "N", "stop at the N-th take-off (0: run to endTime)");
     argList::addBoolOption("noVTK", "write no VTK files for ParaView (and no restart state)");
     argList::addBoolOption("restart", "continue from restart/ (written every writeInterval)");
+    argList::addBoolOption("spinUpOnly", "coupled modes: run the spin-up, keep it in spinUp/ "
+                                         "and stop");
     argList::addBoolOption("fluidOnly", "coupled modes: the flow alone from startTime to endTime "
                                         "(no bed, no grains)");
     argList args(argc, argv);
@@ -207,6 +210,13 @@ int main(int argc, char* argv[])
     {
         FatalIOErrorInFunction(demProperties.subDict("coupling"))
             << "-fluidOnly runs the solved wind alone: coupling/mode must be oneWay or twoWay, "
+               "got prescribed"
+            << exit(FatalIOError);
+    }
+    if (args.found("spinUpOnly") && !settings.coupling.coupled())
+    {
+        FatalIOErrorInFunction(demProperties.subDict("coupling"))
+            << "-spinUpOnly spins up the solved wind: coupling/mode must be oneWay or twoWay, "
                "got prescribed"
             << exit(FatalIOError);
     }
@@ -236,13 +246,23 @@ int main(int argc, char* argv[])
         }
         else if (settings.coupling.coupled() && settings.dimension == 2)
         {
-            entrain::CoupledRun<2>(settings, caseDir, runTime, endTime, stopAfter, vtkInterval)
-                .run();
+            entrain::CoupledRun<2> coupled(settings, caseDir, runTime, endTime, stopAfter,
+                                           vtkInterval);
+            if (args.found("spinUpOnly"))
+            {
+                coupled.stopAfterSpinUp();
+            }
+            coupled.run();
         }
         else if (settings.coupling.coupled())
         {
-            entrain::CoupledRun<3>(settings, caseDir, runTime, endTime, stopAfter, vtkInterval)
-                .run();
+            entrain::CoupledRun<3> coupled(settings, caseDir, runTime, endTime, stopAfter,
+                                           vtkInterval);
+            if (args.found("spinUpOnly"))
+            {
+                coupled.stopAfterSpinUp();
+            }
+            coupled.run();
         }
         else if (settings.dimension == 2)
         {
