@@ -17,4 +17,10 @@ target_link_libraries(dem PUBLIC Eigen3::Eigen)
 target_compile_options(dem PRIVATE ${ENTRAIN_CXX_WARNINGS})
 # sqrt without the errno branch: the engine never reads errno.
 target_compile_options(dem PUBLIC -fno-math-errno)
+# Domain decomposition over MPI ranks (docs/parallel.md); the serial engine needs no MPI.
+if(ENTRAIN_WITH_MPI)
+  target_sources(dem PRIVATE Decomposition.C)
+  target_link_libraries(dem PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(dem PUBLIC ENTRAIN_WITH_MPI)
+endif()
 set_target_properties(dem PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -39,6 +39,17 @@ public:
     std::size_t builds() const { return builds_; }
     double cellSize(int axis) const { return cellSize_[axis]; }
 
+    // Empties the list so that the next build carries no spring over by index (the grains were
+    // renumbered; the caller restores the springs by grain id).
+    void forgetHistory()
+    {
+        offset.clear();
+        partner.clear();
+        image.clear();
+        shear.clear();
+        sqrtEffectiveMass.clear();
+    }
+
     // Reorders the rows after the grains were reordered: new index k is old index order[k].
     void permute(const std::vector<std::size_t>& order);
 

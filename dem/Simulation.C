@@ -277,7 +277,7 @@ template <int D> void Simulation<D>::rebuild()
 {
     checkFinite();
     auto& p = particles_;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t i = 0; i < ownedGrains(); ++i)
     {
         p.position[i] = box_.wrap(p.position[i]);
     }
@@ -294,13 +294,27 @@ template <int D> void Simulation<D>::rebuild()
             skin_ = 0.1 * 2.0 * smallest;
         }
     }
+    if (exchange_)
+    {
+        exchange_->redistribute(*this);
+    }
     list_.build(p, box_, skin_);
+    if (exchange_)
+    {
+        exchange_->afterBuild(*this);
+    }
     positionAtBuild_ = p.position;
     // Grains that can touch a wall before the next rebuild (they move less than half the skin).
     const double height = box_.length[verticalAxis];
     wallCandidates_.clear();
     for (std::size_t i = 0; i < p.size(); ++i)
     {
+        if (i >= ownedGrains()) // a ghost's owner computes its wall contacts
+        {
+            wallShear_[0][i].setZero();
+            wallShear_[1][i].setZero();
+            continue;
+        }
         const double y = p.position[i][verticalAxis];
         const bool near =
             y - p.radius[i] < skin_ || (box_.topWall && height - y - p.radius[i] < skin_);
@@ -320,7 +334,7 @@ template <int D> void Simulation<D>::rebuild()
 template <int D> void Simulation<D>::checkFinite() const
 {
     const auto& p = particles_;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t i = 0; i < ownedGrains(); ++i)
     {
         if (!p.position[i].allFinite() || !p.velocity[i].allFinite())
         {
@@ -338,7 +352,8 @@ template <int D> void Simulation<D>::halfKickAndDrift()
     auto& p = particles_;
     const double h = 0.5 * dt_;
     double maxMove2 = maxDisplacement2_;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    const std::size_t owned = ownedGrains();
+    for (std::size_t i = 0; i < owned; ++i)
     {
         p.velocity[i] += h * p.inverseMass[i] * p.force[i];
         p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
@@ -356,7 +371,8 @@ template <int D> void Simulation<D>::halfKick()
 {
     auto& p = particles_;
     const double h = 0.5 * dt_;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    const std::size_t owned = ownedGrains();
+    for (std::size_t i = 0; i < owned; ++i)
     {
         p.velocity[i] += h * p.inverseMass[i] * p.force[i];
         p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
@@ -368,14 +384,19 @@ template <int D> void Simulation<D>::computeForces(bool advanceHistory)
     const double historyDt = advanceHistory ? dt_ : 0.0;
     auto& p = particles_;
     const VecD g = settings_.gravity;
+    const std::size_t owned = ownedGrains();
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        p.force[i] = p.mass[i] * g;
+        p.force[i] = i < owned ? VecD(p.mass[i] * g) : VecD(VecD::Zero()); // ghosts: pairs only
         p.torque[i] = Space<D>::zeroSpin();
     }
     pairForces(historyDt);
     wallForces(historyDt);
     bondForces(historyDt);
+    if (exchange_)
+    {
+        exchange_->returnGhostForces(*this); // before the hooks: they act on owned grains
+    }
     for (auto& hook : hooks_)
     {
         hook(*this);
@@ -583,9 +604,18 @@ template <int D> void Simulation<D>::step()
         computeForces(false);
     }
     halfKickAndDrift();
-    if (!(4.0 * maxDisplacement2_ <= skin_ * skin_)) // moved more than half the skin, or NaN
+    bool moved = !(4.0 * maxDisplacement2_ <= skin_ * skin_); // more than half the skin, or NaN
+    if (exchange_)
+    {
+        moved = exchange_->anyRank(moved);
+    }
+    if (moved)
     {
         rebuild();
+    }
+    else if (exchange_)
+    {
+        exchange_->updateGhosts(*this);
     }
     computeForces();
     halfKick();
@@ -605,7 +635,7 @@ template <int D> Energy Simulation<D>::energy() const
 {
     const auto& p = particles_;
     Energy e;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t i = 0; i < ownedGrains(); ++i)
     {
         e.translational += 0.5 * p.mass[i] * p.velocity[i].squaredNorm();
         e.rotational += 0.5 / p.inverseInertia[i] * Space<D>::squaredNorm(p.angularVelocity[i]);
@@ -642,9 +672,9 @@ template <int D> Energy Simulation<D>::energy() const
 template <int D> double Simulation<D>::maxSpeed() const
 {
     double v2 = 0.0;
-    for (const auto& v : particles_.velocity)
+    for (std::size_t i = 0; i < ownedGrains(); ++i)
     {
-        v2 = std::max(v2, v.squaredNorm());
+        v2 = std::max(v2, particles_.velocity[i].squaredNorm());
     }
     return std::sqrt(v2);
 }

@@ -43,6 +43,28 @@ template <int D> struct ContactRecord
     Vec<D> shear = Vec<D>::Zero();
 };
 
+// The parts of a step that a domain decomposition over MPI ranks takes over (dem/Decomposition.H
+// implements it). A serial run has none. The engine calls these a few times per step, never inside
+// a loop over grains, so the serial path keeps its speed.
+template <int D> class Simulation;
+template <int D> class GhostExchange
+{
+public:
+    virtual ~GhostExchange() = default;
+    // At a rebuild, after the owned grains were wrapped into the box and before the neighbour
+    // list is built: hand over the grains that left this rank's part, renew the ghosts.
+    virtual void redistribute(Simulation<D>& sim) = 0;
+    // Right after the neighbour list was built: keep the pairs this rank computes, restore their
+    // springs, point the bonds at the new local indices.
+    virtual void afterBuild(Simulation<D>& sim) = 0;
+    // After the drift of a step without rebuild: the ghosts take their owners' new state.
+    virtual void updateGhosts(Simulation<D>& sim) = 0;
+    // After the pair, wall and bond forces: the forces on ghosts go back to their owners.
+    virtual void returnGhostForces(Simulation<D>& sim) = 0;
+    // True on every rank if the flag is true on any rank (the rebuild is collective).
+    virtual bool anyRank(bool flag) = 0;
+};
+
 struct Energy
 {
     double translational = 0.0; // [J]
@@ -64,11 +86,20 @@ public:
     Simulation(const Box<D>& box, const ContactParameters& contact,
                const EngineSettings<D>& settings = {});
 
+    // Grains 0 .. ownedGrains()-1 are this rank's own; in a decomposed run (dem/Decomposition.H)
+    // ghost copies of grains owned by neighbouring ranks follow them. Serial: all grains.
     Particles<D>& particles() { return particles_; }
     const Particles<D>& particles() const { return particles_; }
     const Box<D>& box() const { return box_; }
     const ContactParameters& contact() const { return contact_; }
     const NeighbourList<D>& neighbours() const { return list_; }
+    std::size_t ownedGrains() const { return particles_.size() - ghosts_; }
+    // Attaches a decomposition (non-owning; it detaches itself when destroyed); nullptr detaches.
+    void setExchange(GhostExchange<D>* exchange)
+    {
+        exchange_ = exchange;
+        forcesValid_ = false;
+    }
 
     // Adds a grain at rest; returns its index. Invalidates forces and the neighbour list.
     std::size_t addGrain(const VecD& x, double radius, double density, Group group = Group::sand);
@@ -138,6 +169,9 @@ public:
     std::vector<int> contactsPerGrain() const;
 
 private:
+    // The decomposition moves grains, ghosts, springs and bonds in and out of these arrays.
+    template <int> friend class Decomposition;
+
     Box<D> box_;
     ContactParameters contact_;
     EngineSettings<D> settings_;
@@ -159,6 +193,8 @@ private:
     bool forcesValid_ = false;
     bool timeStepChecked_ = false;
     double maxDisplacement2_ = 0.0;
+    GhostExchange<D>* exchange_ = nullptr;
+    std::size_t ghosts_ = 0; // the last ghosts_ grains are ghosts (zero in a serial run)
 
     void rebuild();
     // advanceHistory = false evaluates the forces of the current state without adding the step's

@@ -1,7 +1,10 @@
-# The test suite: GoogleTest unit and validation tests of libdem (label "dem"), OpenFOAM tool-chain
-# and coupling tests (label "foam"), case smoke tests (label "case"), the ParaView test of the VTK
-# output (label "paraview").
+# The test suite: GoogleTest unit and validation tests of libdem (label "dem"), the DEM decomposed
+# over MPI ranks (labels "dem" and "parallel"), OpenFOAM tool-chain and coupling tests (label
+# "foam"), case smoke tests (label "case"), the ParaView test of the VTK output (label "paraview").
 add_subdirectory(dem)
+if(ENTRAIN_WITH_MPI)
+  add_subdirectory(parallel) # the DEM over MPI ranks (label "parallel")
+endif()
 if(ENTRAIN_WITH_OPENFOAM)
   add_subdirectory(foam)
   add_subdirectory(utilities)

@@ -1,0 +1,112 @@
+// Domain decomposition of the DEM over MPI ranks in slabs along x (docs/parallel.md): each rank
+// owns the grains whose x lies in its slab and holds ghost copies of the grains within one
+// neighbour cutoff of its slab from the neighbouring ranks. A pair (contact or bond) is computed
+// once, by the rank that owns the grain of the lower id; the force on the ghost is sent back to
+// its owner. Grains that leave the slab move to the neighbour with their wall springs, the
+// springs of the pairs they compute and their bonds. Built only with ENTRAIN_WITH_MPI.
+//
+// Usage: build the same whole system on every rank, set the time step, then
+//   dem::Decomposition<D> parts(sim, MPI_COMM_WORLD); // keeps this rank's grains
+//   sim.run(steps);                                  // collective: every rank steps
+//   auto all = parts.gatherGrains();                 // every grain, by id, on rank 0
+// On one rank the decomposition does nothing and the serial engine runs as it is.
+#pragma once
+
+#include "Simulation.H"
+
+#include <mpi.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace dem
+{
+
+// A bond named by the ids of its grains (the pair vector is x_idI - x_idJ).
+template <int D> struct BondRecord
+{
+    std::int64_t idI = 0, idJ = 0;
+    Bond<D> bond;
+};
+
+// Messages and bytes this rank sent, by kind (docs/parallel.md, "What is exchanged").
+struct Traffic
+{
+    long messages = 0;
+    long bytes = 0;
+    long migrated = 0;   // grains handed to another rank
+    long rebuilds = 0;   // redistributions (migration + new ghosts)
+    long ghostSteps = 0; // steps with a ghost update only
+};
+
+template <int D> class Decomposition final : public GhostExchange<D>
+{
+public:
+    using VecD = Vec<D>;
+
+    // Takes over sim, which holds the whole system identically on every rank (grains, bonds,
+    // springs), and keeps this rank's part. Throws InputError if a slab is narrower than one
+    // neighbour cutoff (largest diameter + skin).
+    Decomposition(Simulation<D>& sim, MPI_Comm comm);
+    ~Decomposition() override;
+    Decomposition(const Decomposition&) = delete;
+    Decomposition& operator=(const Decomposition&) = delete;
+
+    int rank() const { return rank_; }
+    int ranks() const { return size_; }
+    double slabBegin() const { return rank_ * slabWidth_; } // [m]
+    double slabEnd() const { return (rank_ + 1) * slabWidth_; }
+    double cutoff() const { return cutoff_; } // [m] largest diameter + skin
+    std::size_t ghosts() const { return sim_.ghosts_; }
+    const Traffic& traffic() const { return traffic_; }
+
+    // Sums and minima over all ranks (collective).
+    std::size_t globalGrains() const;
+    std::size_t globalBondsBroken() const;
+    std::size_t globalIntactBonds() const;
+    double globalCriticalTimeStep() const;
+    double globalMax(double local) const;
+
+    // Collective; the result is on rank 0 (empty elsewhere). Grains sorted by id with positions
+    // wrapped into the box; bonds sorted by (idI, idJ); springs with idA < idB, sorted.
+    Particles<D> gatherGrains() const;
+    std::vector<BondRecord<D>> gatherBonds() const;
+    std::vector<ContactRecord<D>> gatherContacts() const;
+
+    // GhostExchange: called by the engine.
+    void redistribute(Simulation<D>& sim) override;
+    void afterBuild(Simulation<D>& sim) override;
+    void updateGhosts(Simulation<D>& sim) override;
+    void returnGhostForces(Simulation<D>& sim) override;
+    bool anyRank(bool flag) override;
+
+private:
+    Simulation<D>& sim_;
+    MPI_Comm comm_;
+    int rank_ = 0, size_ = 1;
+    double slabWidth_ = 0.0;      // [m] Lx / ranks
+    double cutoff_ = 0.0;         // [m]
+    std::vector<int> neighbours_; // the ranks of the slabs on either side, once each
+    // Per neighbour: the owned grains sent to it as ghosts, and where its ghosts sit here.
+    std::vector<std::vector<int>> sendList_;
+    std::vector<std::size_t> ghostBegin_, ghostCount_;
+    // Springs and bonds by id between the moment the grains are renumbered and the next build.
+    std::vector<ContactRecord<D>> contacts_;
+    std::vector<BondRecord<D>> bonds_;
+    bool stashed_ = false;
+    Traffic traffic_;
+
+    int ownerOf(double x) const;
+    // Distance [m] along x from x to the slab of rank q, across the periodic boundary.
+    double distanceToSlab(double x, int q) const;
+    void stash();
+    void migrate();
+    void sendGhosts();
+    // Sends send[k] to neighbours_[k] and returns what each neighbour sent, with this tag.
+    std::vector<std::vector<double>> exchange(const std::vector<std::vector<double>>& send,
+                                              int tag);
+    std::vector<ContactRecord<D>> localContacts() const;
+    std::vector<BondRecord<D>> localBonds() const;
+};
+
+} // namespace dem

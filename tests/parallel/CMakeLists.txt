@@ -1,0 +1,14 @@
+# The DEM decomposed over MPI ranks against serial runs (label "parallel"): one GoogleTest program
+# with an MPI main, run on 1, 2 and 3 ranks (oversubscribed: the machine may have fewer cores).
+add_executable(demParallelTests TestDecomposition.C)
+target_link_libraries(demParallelTests PRIVATE dem GTest::gtest)
+target_compile_options(demParallelTests PRIVATE ${ENTRAIN_CXX_WARNINGS})
+foreach(ranks 1 2 3)
+  add_test(NAME demParallel.np${ranks}
+           COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${MPIEXEC_PREFLAGS}
+                   $<TARGET_FILE:demParallelTests> ${MPIEXEC_POSTFLAGS})
+  # Open MPI refuses more ranks than cores, and root, unless told; other MPIs ignore these.
+  set_tests_properties(demParallel.np${ranks} PROPERTIES LABELS "dem;parallel" TIMEOUT 300
+    PROCESSORS ${ranks}
+    ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+endforeach()
