@@ -5,6 +5,7 @@
 #include "Error.H"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -53,6 +54,12 @@ struct Reader
         }
     }
 };
+
+double now()
+{
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
 
 enum Tag : int
 {
@@ -321,6 +328,7 @@ template <int D> void Decomposition<D>::stash()
 
 template <int D> void Decomposition<D>::redistribute(Simulation<D>& sim)
 {
+    redistributeStart_ = now();
     stash();
     ++traffic_.rebuilds;
     auto& p = sim.particles_;
@@ -557,6 +565,7 @@ template <int D> void Decomposition<D>::afterBuild(Simulation<D>& sim)
     contacts_.clear();
     bonds_.clear();
     stashed_ = false;
+    traffic_.redistributeSeconds += now() - redistributeStart_;
 }
 
 template <int D> void Decomposition<D>::updateGhosts(Simulation<D>& sim)
@@ -620,8 +629,10 @@ template <int D> void Decomposition<D>::returnGhostForces(Simulation<D>& sim)
 
 template <int D> bool Decomposition<D>::anyRank(bool flag)
 {
+    const double start = now();
     int local = flag ? 1 : 0, any = 0;
     MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_LOR, comm_);
+    traffic_.waitSeconds += now() - start;
     return any != 0;
 }
 
@@ -629,6 +640,7 @@ template <int D>
 std::vector<std::vector<double>>
 Decomposition<D>::exchange(const std::vector<std::vector<double>>& send, int tag)
 {
+    const double start = now();
     const std::size_t n = neighbours_.size();
     std::vector<MPI_Request> requests(n);
     for (std::size_t k = 0; k < n; ++k)
@@ -650,6 +662,7 @@ Decomposition<D>::exchange(const std::vector<std::vector<double>>& send, int tag
                  MPI_STATUS_IGNORE);
     }
     MPI_Waitall(static_cast<int>(n), requests.data(), MPI_STATUSES_IGNORE);
+    traffic_.waitSeconds += now() - start;
     return received;
 }
 

@@ -34,9 +34,11 @@ struct Traffic
 {
     long messages = 0;
     long bytes = 0;
-    long migrated = 0;   // grains handed to another rank
-    long rebuilds = 0;   // redistributions (migration + new ghosts)
-    long ghostSteps = 0; // steps with a ghost update only
+    long migrated = 0;                // grains handed to another rank
+    long rebuilds = 0;                // redistributions (migration + new ghosts)
+    long ghostSteps = 0;              // steps with a ghost update only
+    double waitSeconds = 0.0;         // [s] wall time in messages and reductions (incl. waiting)
+    double redistributeSeconds = 0.0; // [s] wall time of migration + ghosts + list filtering
 };
 
 template <int D> class Decomposition final : public GhostExchange<D>
@@ -95,6 +97,7 @@ private:
     std::vector<BondRecord<D>> bonds_;
     bool stashed_ = false;
     Traffic traffic_;
+    double redistributeStart_ = 0.0;
 
     int ownerOf(double x) const;
     // Distance [m] along x from x to the slab of rank q, across the periodic boundary.

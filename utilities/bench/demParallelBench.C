@@ -96,9 +96,10 @@ int main(int argc, char** argv)
         if (r == rank)
         {
             std::printf("rank %d: %zu grains, %zu ghosts, %ld migrated, %ld rebuilds, %ld messages,"
-                        " %.3g MB sent, %.3f s\n",
+                        " %.3g MB sent, %.3f s (%.3f s in messages, %.3f s redistributing)\n",
                         rank, sim.ownedGrains(), parts.ghosts(), traffic.migrated, traffic.rebuilds,
-                        traffic.messages, traffic.bytes / 1e6, localTime);
+                        traffic.messages, traffic.bytes / 1e6, localTime, traffic.waitSeconds,
+                        traffic.redistributeSeconds);
             std::fflush(stdout);
         }
         MPI_Barrier(MPI_COMM_WORLD);
