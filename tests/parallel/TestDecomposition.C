@@ -335,6 +335,9 @@ TEST(DecompositionCrust, SameBondsBreakAsSerial)
             parallelIntact.insert({b.idI, b.idJ});
         }
     }
+    std::cout << "    " << worldSize() << " ranks: " << installed << " bonds, " << across
+              << " across the two-rank borders, " << broken << " broken (" << brokenAcross
+              << " across), serially " << reference.bondsBroken() << "\n";
     EXPECT_GT(installed, 3u * columns * (rows - 1));
     EXPECT_GT(across, 0);
     EXPECT_GT(brokenAcross, 0);
