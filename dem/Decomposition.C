@@ -268,6 +268,11 @@ template <int D> Decomposition<D>::~Decomposition()
 {
     if (size_ > 1)
     {
+        // Left behind: this rank's grains alone, as a serial simulation of its part.
+        std::vector<bool> ghost(sim_.particles_.size(), false);
+        std::fill(ghost.begin() + sim_.ownedGrains(), ghost.end(), true);
+        sim_.ghosts_ = 0;
+        sim_.removeGrains(ghost);
         sim_.setExchange(nullptr);
     }
 }

@@ -50,6 +50,7 @@ public:
     // springs), and keeps this rank's part. Throws InputError if a slab is narrower than one
     // neighbour cutoff (largest diameter + skin).
     Decomposition(Simulation<D>& sim, MPI_Comm comm);
+    // Detaches; sim keeps this rank's grains (ghosts dropped, with bonds to them).
     ~Decomposition() override;
     Decomposition(const Decomposition&) = delete;
     Decomposition& operator=(const Decomposition&) = delete;
