@@ -29,6 +29,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iomanip>
 #include <sstream>
 #include <string>
@@ -133,10 +134,12 @@ inline void runFluidOnly(const CaseSettings& s, Foam::Time& runTime)
 template <int D> class CoupledRun
 {
 public:
+    // restart: continue from restart/ (the grains, events and exposure as for the prescribed
+    // wind, and restart/flow.dat naming the flow's time folder written with them).
     CoupledRun(const CaseSettings& s, const std::string& caseDir, Foam::Time& runTime,
-               double window, long stopAfter, double vtkInterval)
+               double window, long stopAfter, double vtkInterval, bool restart = false)
         : s_(s), caseDir_(caseDir), runTime_(runTime), window_(window), stopAfter_(stopAfter),
-          output_(caseDir, vtkInterval, s)
+          restart_(restart), output_(caseDir, vtkInterval, s)
     {
     }
 
@@ -148,6 +151,7 @@ private:
     Foam::Time& runTime_;
     double window_;
     long stopAfter_;
+    bool restart_;
     Output<D> output_;
     Stopwatch demClock_, fluidClock_, exchangeClock_;
     double worstImbalance_ = 0.0;
@@ -155,6 +159,63 @@ private:
     bool spinUpOnly_ = false;
 
     void writeFoamFile() const;
+    // VTK files and restart state when due (or forced), with the flow's fields of that time
+    // and restart/flow.dat naming them.
+    void writeState(dem::Simulation<D>& sim, const dem::WindDrag<D>& drag,
+                    const dem::EntrainmentMonitor<D>& monitor, double zeroPlane,
+                    double releaseTime, bool force)
+    {
+        if (output_.maybeWrite(sim, drag, monitor, zeroPlane, force))
+        {
+            runTime_.writeNow();
+            std::ostringstream os;
+            os << std::setprecision(17) << "entrainFoamFlow1 " << runTime_.value() << ' '
+               << runTime_.timeIndex() << ' ' << releaseTime << ' ' << runTime_.timeName()
+               << '\n';
+            replaceFile(output_.restartFolder() + "/flow.dat", os.str());
+        }
+        else if (force)
+        {
+            runTime_.writeNow();
+        }
+    }
+    // Sets the flow's clock to the restart state's; returns the release time.
+    double restoreFlowTime()
+    {
+        const std::string path = output_.restartFolder() + "/flow.dat";
+        std::ifstream in(path);
+        std::string tag, name;
+        double value = 0.0, release = 0.0;
+        long index = 0;
+        in >> tag >> value >> index >> release >> name;
+        if (!in || tag != "entrainFoamFlow1")
+        {
+            throw dem::BedFileError(path, "is missing or not a coupled run's restart file "
+                                          "(a coupled run writes it with its VTK files)");
+        }
+        if (!Foam::isDir(caseDir_ + "/" + name))
+        {
+            throw dem::BedFileError(caseDir_ + "/" + name,
+                                    "does not exist: the flow of the restart state is gone");
+        }
+        runTime_.setTime(value, index);
+        return release;
+    }
+    // The rows of a CSV file (after its header) whose first column is at most time.
+    static std::string keptRows(const std::string& path, double time)
+    {
+        std::ifstream in(path);
+        std::string line, kept;
+        std::getline(in, line);
+        while (std::getline(in, line))
+        {
+            if (std::stod(line.substr(0, line.find(','))) <= time * (1 + 1e-12))
+            {
+                kept += line + '\n';
+            }
+        }
+        return kept;
+    }
     void saveSpinUp(const WindFlow& flow, double shearRatio) const;
     void loadSpinUp(WindFlow& flow) const;
 
@@ -233,8 +294,23 @@ template <int D> void CoupledRun<D>::run()
         throw dem::BedFileError(bedPath, "does not exist: run createBed first (the case's "
                                          "Allrun does)");
     }
-    dem::Simulation<D> sim = loadSandBed<D>(bedPath, s_);
-    const dem::BedSummary bed = installCaseCrust(sim, s_);
+    // On a restart: the flow's time of the last write, before the flow reads its fields.
+    double releaseTime = 0.0;
+    if (restart_)
+    {
+        releaseTime = restoreFlowTime();
+    }
+    if (restart_ && !Foam::isFile(output_.statePath()))
+    {
+        throw dem::BedFileError(output_.statePath(), "does not exist: nothing to restart from "
+                                                     "(a run writes it every writeInterval)");
+    }
+    dem::Simulation<D> sim =
+        restart_ ? dem::readBed<D>(output_.statePath(), s_.contact, engineSettings<D>(s_))
+                 : loadSandBed<D>(bedPath, s_);
+    dem::BedSummary bed = restart_ ? dem::summarise(sim, s_.particles.diameter,
+                                                    s_.wind.zeroPlaneDepth)
+                                   : installCaseCrust(sim, s_);
     Info << "Bed: " << bed.grains << " grains, surface " << format(bed.surfaceHeight).c_str()
          << " m, zero plane " << format(bed.zeroPlane).c_str() << " m, " << bed.bonds
          << " bonds" << endl;
@@ -242,7 +318,8 @@ template <int D> void CoupledRun<D>::run()
     requireMesh(runTime_);
     WindFlow flow(runTime_);
     const double d = s_.particles.diameter;
-    if (std::abs(flow.bottom() - bed.zeroPlane) > 1e-3 * d)
+    // (A restart's bed has moved since; its zero plane is the start's, restored below.)
+    if (!restart_ && std::abs(flow.bottom() - bed.zeroPlane) > 1e-3 * d)
     {
         std::ostringstream msg;
         msg << "the mesh's bed wall is at y = " << flow.bottom() << " m but the bed's zero plane "
@@ -255,7 +332,11 @@ template <int D> void CoupledRun<D>::run()
     const double z0 = s_.roughnessLength();
     flow.setBodyForce(drivingForce(uStar, flow.height()));
     const bool reuse = s_.coupling.initialFlow == CouplingSettings::InitialFlow::spinUp;
-    if (s_.coupling.initialFlow == CouplingSettings::InitialFlow::logLaw)
+    if (restart_)
+    {
+        // the flow as it was written with the restart state
+    }
+    else if (s_.coupling.initialFlow == CouplingSettings::InitialFlow::logLaw)
     {
         flow.setLogLaw(uStar, s_.wind.kappa, z0);
     }
@@ -271,6 +352,14 @@ template <int D> void CoupledRun<D>::run()
     dem::WindDrag<D> drag(wind, fluid, 0.1 * s_.smallestDiameter(), s_.wind.exposureInterval,
                           sim.box());
     dem::EntrainmentMonitor<D> monitor(bed.surfaceHeight);
+    if (restart_)
+    {
+        // The surface and zero plane of the run's start, not of the bed as it is now.
+        bed.zeroPlane = output_.restore(sim, drag, monitor, bed.surfaceHeight);
+        Info << "Restarting at t = " << format(sim.time()).c_str() << " s after the release "
+             << "(flow time " << runTime_.timeName() << " s) with " << monitor.events().size()
+             << " grains entrained so far" << endl;
+    }
     std::vector<dem::Vec<D>> fluidVelocity;
     drag.setFluidVelocity(&fluidVelocity);
     sim.addForceHook([&](dem::Simulation<D>& sm) { drag.apply(sm, &monitor.entrained()); });
@@ -299,8 +388,11 @@ template <int D> void CoupledRun<D>::run()
          << " of the stable limit, stiffness scale " << s_.numerics.stiffnessScale << ")" << endl;
 
     Foam::mkDir(caseDir_ + "/postProcessing/entrainment");
-    Foam::OFstream momentumLog(caseDir_ + "/postProcessing/entrainment/momentum.csv");
+    const std::string momentumPath = caseDir_ + "/postProcessing/entrainment/momentum.csv";
+    const std::string momentumKept = restart_ ? keptRows(momentumPath, runTime_.value()) : "";
+    Foam::OFstream momentumLog(momentumPath);
     momentumLog << "flowTime,phase,grainImpulse,fluidMomentum,relativeError,bedShearRatio" << endl;
+    momentumLog << momentumKept.c_str();
     auto exchangeMomentum = [&](const char* phase, double dt)
     {
         if (!twoWay)
@@ -316,7 +408,7 @@ template <int D> void CoupledRun<D>::run()
     };
 
     // Spin-up: the grains are held; in twoWay their drag acts on the flow already.
-    const long spinUpSteps = std::lround(s_.coupling.spinUpTime / fluidStep);
+    const long spinUpSteps = restart_ ? 0 : std::lround(s_.coupling.spinUpTime / fluidStep);
     const Clock::time_point start = Clock::now();
     Clock::time_point lastReport = start;
     for (long k = 0; k < spinUpSteps; ++k)
@@ -343,7 +435,10 @@ template <int D> void CoupledRun<D>::run()
                  << format(flow.bedShearStress() / (uStar * uStar), 4).c_str() << endl;
         }
     }
-    const double releaseTime = runTime_.value();
+    if (!restart_)
+    {
+        releaseTime = runTime_.value();
+    }
     const double shearAtRelease = flow.bedShearStress() / (uStar * uStar);
     if (!reuse && spinUpSteps > 0)
     {
@@ -355,12 +450,15 @@ template <int D> void CoupledRun<D>::run()
         return;
     }
     output_.setTimeOffset(releaseTime);
-    sim.setTime(0.0, 0);
-    Info << "Release at t = " << runTime_.timeName() << " s (bed shear stress / u*^2 = "
-         << format(shearAtRelease, 4).c_str() << "); observation window " << window_ << " s"
-         << endl;
+    if (!restart_)
+    {
+        sim.setTime(0.0, 0);
+        Info << "Release at t = " << runTime_.timeName() << " s (bed shear stress / u*^2 = "
+             << format(shearAtRelease, 4).c_str() << "); observation window " << window_
+             << " s" << endl;
+    }
 
-    if (twoWay)
+    if (twoWay && !restart_) // (checked at the release; a restart must not disturb the exposure)
     {
         // The explicit reaction's stability (docs/coupling.md): the drag coefficient of every
         // grain that feels the wind, at the slip of the held bed.
@@ -402,9 +500,13 @@ template <int D> void CoupledRun<D>::run()
         }
     }
     const long fluidSteps = static_cast<long>(std::ceil(window_ / fluidStep - 1e-9));
+    const long firstStep = std::lround(sim.time() / fluidStep);
     bool stoppedEarly = false;
-    output_.maybeWrite(sim, drag, monitor, bed.zeroPlane, true);
-    for (long k = 0; k < fluidSteps && !stoppedEarly; ++k)
+    if (!restart_)
+    {
+        writeState(sim, drag, monitor, bed.zeroPlane, releaseTime, true);
+    }
+    for (long k = firstStep; k < fluidSteps && !stoppedEarly; ++k)
     {
         ++runTime_;
         exchangeClock_.time([&] { exchange.interpolate(sim.particles(), fluidVelocity); });
@@ -415,7 +517,6 @@ template <int D> void CoupledRun<D>::run()
                 for (int sub = 0; sub < interval; ++sub)
                 {
                     sim.step();
-                    output_.maybeWrite(sim, drag, monitor, bed.zeroPlane);
                     if (monitor.check(sim) > 0 && stopAfter_ > 0 &&
                         static_cast<long>(monitor.events().size()) >= stopAfter_)
                     {
@@ -427,6 +528,9 @@ template <int D> void CoupledRun<D>::run()
         exchangeMomentum("release", fluidStep);
         fluidClock_.time([&] { flow.solve(); });
         runTime_.write();
+        // At the end of a fluid step the grains and the flow belong to one instant: the state
+        // to restart from.
+        writeState(sim, drag, monitor, bed.zeroPlane, releaseTime, false);
         if (Clock::now() - lastReport > std::chrono::seconds(10))
         {
             lastReport = Clock::now();
@@ -439,8 +543,7 @@ template <int D> void CoupledRun<D>::run()
                  << "; wall " << format(wall, 3).c_str() << " s" << endl;
         }
     }
-    output_.maybeWrite(sim, drag, monitor, bed.zeroPlane, true);
-    runTime_.writeNow();
+    writeState(sim, drag, monitor, bed.zeroPlane, releaseTime, true);
 
     RunFigures f;
     f.uStar = uStar;

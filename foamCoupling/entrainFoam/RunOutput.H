@@ -45,14 +45,15 @@ public:
 
     // Writes when the time has reached the next write time, or when forced (the start and the
     // end of the run) unless this time is written already.
-    void maybeWrite(dem::Simulation<D>& sim, const dem::WindDrag<D>& drag,
+    // Returns whether it wrote.
+    bool maybeWrite(dem::Simulation<D>& sim, const dem::WindDrag<D>& drag,
                     const dem::EntrainmentMonitor<D>& monitor, double zeroPlane, bool force = false)
     {
         const bool due = sim.time() >= next_ - 1e-12;
         const bool written = count_ > 0 && sim.time() <= lastTime_;
         if (!(interval_ > 0.0) || written || !(due || force))
         {
-            return;
+            return false;
         }
         lastTime_ = sim.time();
         const std::string k = std::to_string(count_++);
@@ -66,6 +67,7 @@ public:
             next_ += interval_;
         }
         writeRestart(sim, drag, monitor, zeroPlane);
+        return true;
     }
 
     // Reads the restart state into sim, drag and monitor; returns the zero plane.
@@ -109,6 +111,7 @@ public:
     }
 
     std::string statePath() const { return restartFolder_ + "/state.dat"; }
+    const std::string& restartFolder() const { return restartFolder_; }
 
 private:
     std::string vtkFolder_, restartFolder_;

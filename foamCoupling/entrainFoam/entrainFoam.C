@@ -220,13 +220,6 @@ int main(int argc, char* argv[])
                "got prescribed"
             << exit(FatalIOError);
     }
-    if (args.found("restart") && settings.coupling.coupled())
-    {
-        FatalIOErrorInFunction(demProperties.subDict("coupling"))
-            << "-restart continues prescribed-wind runs only; a coupled run (coupling/mode "
-            << entrain::name(settings.coupling.mode) << ") starts again from its spin-up"
-            << exit(FatalIOError);
-    }
     const double endTime = runTime.endTime().value();
     if (!(endTime > 0.0))
     {
@@ -247,7 +240,7 @@ int main(int argc, char* argv[])
         else if (settings.coupling.coupled() && settings.dimension == 2)
         {
             entrain::CoupledRun<2> coupled(settings, caseDir, runTime, endTime, stopAfter,
-                                           vtkInterval);
+                                           vtkInterval, args.found("restart"));
             if (args.found("spinUpOnly"))
             {
                 coupled.stopAfterSpinUp();
@@ -257,7 +250,7 @@ int main(int argc, char* argv[])
         else if (settings.coupling.coupled())
         {
             entrain::CoupledRun<3> coupled(settings, caseDir, runTime, endTime, stopAfter,
-                                           vtkInterval);
+                                           vtkInterval, args.found("restart"));
             if (args.found("spinUpOnly"))
             {
                 coupled.stopAfterSpinUp();
