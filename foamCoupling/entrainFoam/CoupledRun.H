@@ -545,20 +545,7 @@ template <int D> void CoupledRun<D>::run()
     }
     writeState(sim, drag, monitor, bed.zeroPlane, releaseTime, true);
 
-    RunFigures f;
-    f.uStar = uStar;
-    f.simulatedTime = sim.time();
-    f.wallTime = secondsSince(start);
-    f.bondsBroken = sim.bondsBroken();
-    f.grains = bed.grains;
-    f.crustGrains = bed.crustGrains;
-    f.bonds = bed.bonds;
-    f.timeStep = sim.timeStep();
-    f.stiffnessScale = s_.numerics.stiffnessScale;
-    f.surfaceHeight = bed.surfaceHeight;
-    f.zeroPlane = bed.zeroPlane;
-    f.dimension = D;
-    f.stoppedEarly = stoppedEarly;
+    RunFigures f = runFigures(sim, bed, s_, uStar, secondsSince(start), stoppedEarly);
     f.coupling = name(s_.coupling.mode);
     f.couplingInterval = interval;
     f.fluidTimeStep = fluidStep;

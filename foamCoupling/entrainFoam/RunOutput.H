@@ -19,6 +19,28 @@
 namespace entrain
 {
 
+// The figures of summary.json that every mode reports: the wind, the run's times, the bed.
+template <int D>
+RunFigures runFigures(const dem::Simulation<D>& sim, const dem::BedSummary& bed,
+                      const CaseSettings& s, double uStar, double wallTime, bool stoppedEarly)
+{
+    RunFigures f;
+    f.uStar = uStar;
+    f.simulatedTime = sim.time();
+    f.wallTime = wallTime;
+    f.bondsBroken = sim.bondsBroken();
+    f.grains = bed.grains;
+    f.crustGrains = bed.crustGrains;
+    f.bonds = bed.bonds;
+    f.timeStep = sim.timeStep();
+    f.stiffnessScale = s.numerics.stiffnessScale;
+    f.surfaceHeight = bed.surfaceHeight;
+    f.zeroPlane = bed.zeroPlane;
+    f.dimension = D;
+    f.stoppedEarly = stoppedEarly;
+    return f;
+}
+
 // Written every writeInterval of simulated time (and at the start and the end): the grains and
 // bonds for ParaView (VTK/particles_<k>.vtp, VTK/bonds_<k>.vtp and their .pvd series) and the
 // state to restart from (restart/state.dat in the bed file format, restart/events.csv, and

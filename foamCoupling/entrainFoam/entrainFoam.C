@@ -140,20 +140,8 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
     }
 
     output.maybeWrite(sim, drag, monitor, bed.zeroPlane, true);
-    entrain::RunFigures f;
-    f.uStar = wind.uStar;
-    f.simulatedTime = sim.time();
-    f.wallTime = secondsSince(start);
-    f.bondsBroken = sim.bondsBroken();
-    f.grains = bed.grains;
-    f.crustGrains = bed.crustGrains;
-    f.bonds = bed.bonds;
-    f.timeStep = sim.timeStep();
-    f.stiffnessScale = s.numerics.stiffnessScale;
-    f.surfaceHeight = bed.surfaceHeight;
-    f.zeroPlane = bed.zeroPlane;
-    f.dimension = D;
-    f.stoppedEarly = stoppedEarly;
+    const entrain::RunFigures f = entrain::runFigures(sim, bed, s, wind.uStar, secondsSince(start),
+                                                      stoppedEarly);
     const std::string out = caseDir + "/postProcessing/entrainment";
     Foam::mkDir(out);
     entrain::writeTakeoffCsv<D>(out + "/takeoff.csv", monitor.events());
