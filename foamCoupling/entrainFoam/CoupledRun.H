@@ -217,6 +217,10 @@ private:
         return kept;
     }
     void saveSpinUp(const WindFlow& flow, double shearRatio) const;
+    void checkExplicitReaction(dem::Simulation<D>& sim, dem::WindDrag<D>& drag,
+                               const dem::EntrainmentMonitor<D>& monitor,
+                               GrainFlowExchange<D>& exchange,
+                               std::vector<dem::Vec<D>>& fluidVelocity, double fluidStep) const;
     void loadSpinUp(WindFlow& flow) const;
 
 public:
@@ -283,6 +287,56 @@ template <int D> void CoupledRun<D>::writeFoamFile() const
     }
 }
 
+// The explicit reaction's stability (docs/coupling.md): the drag coefficient of every grain that
+// feels the wind, at the slip of the held bed, summed per cell; warns above 1, stops above 2.
+template <int D>
+void CoupledRun<D>::checkExplicitReaction(dem::Simulation<D>& sim, dem::WindDrag<D>& drag,
+                                          const dem::EntrainmentMonitor<D>& monitor,
+                                          GrainFlowExchange<D>& exchange,
+                                          std::vector<dem::Vec<D>>& fluidVelocity,
+                                          double fluidStep) const
+{
+    using Foam::endl;
+    using Foam::Info;
+    const dem::FluidProperties& fluid = drag.fluid();
+    exchange.interpolate(sim.particles(), fluidVelocity);
+    auto& force = sim.particles().force;
+    const std::vector<dem::Vec<D>> kept(force.begin(), force.end());
+    drag.apply(sim, &monitor.entrained()); // exposure and relaxation times
+    std::copy(kept.begin(), kept.end(), force.begin());
+    const auto& p = sim.particles();
+    const double stiffness = exchange.sourceStiffness(
+        p,
+        [&](std::size_t i)
+        {
+            if (!drag.feelsWind(i, &monitor.entrained()))
+            {
+                return 0.0;
+            }
+            const double slip = (fluidVelocity[i] - p.velocity[i]).norm();
+            const double re = 2.0 * p.radius[i] * slip / fluid.kinematicViscosity;
+            return p.mass[i] * dem::drag::schillerNaumann(re) / drag.relaxationTime(i);
+        },
+        fluid.density, fluidStep);
+    Info << "Two-way source stiffness: the grains' drag relaxes the flow of their cells by "
+         << format(stiffness, 3).c_str() << " per fluid step (explicit: monotone below 1, "
+         << "unstable above 2)" << endl;
+    if (stiffness > 2.0)
+    {
+        std::ostringstream msg;
+        msg << "the grains' drag would relax the flow of their cells by " << stiffness
+            << " per fluid step, beyond the explicit reaction's limit of 2: shorten deltaT "
+               "in system/controlDict (to below "
+            << fluidStep * 1.0 / stiffness << " s) or coarsen the cells at the bed";
+        throw dem::NumericalError(msg.str());
+    }
+    if (stiffness > 1.0)
+    {
+        Info << "Warning: above 1 the flow of the bed cells overshoots each step; a deltaT "
+             << "below " << format(fluidStep / stiffness, 3).c_str() << " s avoids it" << endl;
+    }
+}
+
 template <int D> void CoupledRun<D>::run()
 {
     using Foam::endl;
@@ -331,16 +385,13 @@ template <int D> void CoupledRun<D>::run()
     const double uStar = s_.wind.uStar;
     const double z0 = s_.roughnessLength();
     flow.setBodyForce(drivingForce(uStar, flow.height()));
+    // The flow's start (a restart's flow is the one written with its state).
     const bool reuse = s_.coupling.initialFlow == CouplingSettings::InitialFlow::spinUp;
-    if (restart_)
-    {
-        // the flow as it was written with the restart state
-    }
-    else if (s_.coupling.initialFlow == CouplingSettings::InitialFlow::logLaw)
+    if (!restart_ && s_.coupling.initialFlow == CouplingSettings::InitialFlow::logLaw)
     {
         flow.setLogLaw(uStar, s_.wind.kappa, z0);
     }
-    else if (reuse)
+    else if (!restart_ && reuse)
     {
         loadSpinUp(flow);
     }
@@ -458,46 +509,9 @@ template <int D> void CoupledRun<D>::run()
              << " s" << endl;
     }
 
-    if (twoWay && !restart_) // (checked at the release; a restart must not disturb the exposure)
+    if (twoWay && !restart_) // (at the release; a restart must not disturb the exposure)
     {
-        // The explicit reaction's stability (docs/coupling.md): the drag coefficient of every
-        // grain that feels the wind, at the slip of the held bed.
-        exchange.interpolate(sim.particles(), fluidVelocity);
-        auto& force = sim.particles().force;
-        const std::vector<dem::Vec<D>> kept(force.begin(), force.end());
-        drag.apply(sim, &monitor.entrained()); // exposure and relaxation times
-        std::copy(kept.begin(), kept.end(), force.begin());
-        const auto& p = sim.particles();
-        const double stiffness = exchange.sourceStiffness(
-            p,
-            [&](std::size_t i)
-            {
-                if (!drag.feelsWind(i, &monitor.entrained()))
-                {
-                    return 0.0;
-                }
-                const double slip = (fluidVelocity[i] - p.velocity[i]).norm();
-                const double re = 2.0 * p.radius[i] * slip / fluid.kinematicViscosity;
-                return p.mass[i] * dem::drag::schillerNaumann(re) / drag.relaxationTime(i);
-            },
-            fluid.density, fluidStep);
-        Info << "Two-way source stiffness: the grains' drag relaxes the flow of their cells by "
-             << format(stiffness, 3).c_str() << " per fluid step (explicit: monotone below 1, "
-             << "unstable above 2)" << endl;
-        if (stiffness > 2.0)
-        {
-            std::ostringstream msg;
-            msg << "the grains' drag would relax the flow of their cells by " << stiffness
-                << " per fluid step, beyond the explicit reaction's limit of 2: shorten deltaT "
-                   "in system/controlDict (to below "
-                << fluidStep * 1.0 / stiffness << " s) or coarsen the cells at the bed";
-            throw dem::NumericalError(msg.str());
-        }
-        if (stiffness > 1.0)
-        {
-            Info << "Warning: above 1 the flow of the bed cells overshoots each step; a deltaT "
-                 << "below " << format(fluidStep / stiffness, 3).c_str() << " s avoids it" << endl;
-        }
+        checkExplicitReaction(sim, drag, monitor, exchange, fluidVelocity, fluidStep);
     }
     const long fluidSteps = static_cast<long>(std::ceil(window_ / fluidStep - 1e-9));
     const long firstStep = std::lround(sim.time() / fluidStep);
