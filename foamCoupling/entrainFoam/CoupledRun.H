@@ -66,6 +66,23 @@ inline double drivingForce(double uStar, double channelHeight)
     return uStar * uStar / channelHeight;
 }
 
+// entrainFoam drives the channel itself; a driving source in fvOptions as well (as the stock
+// solvers need) would double the force. Says so when the case has an fvOptions file.
+inline void warnOfFvOptions(const Foam::Time& runTime)
+{
+    for (const char* folder : {"/system/fvOptions", "/constant/fvOptions"})
+    {
+        const std::string path = std::string(runTime.path()) + folder;
+        if (Foam::isFile(path))
+        {
+            Foam::Info << "Warning: " << path.c_str() << " is applied on top of the body force "
+                       << "u*^2/h that entrainFoam adds itself: a driving source there doubles "
+                          "it (docs/coupling.md)"
+                       << Foam::endl;
+        }
+    }
+}
+
 // Stops with a message when the case has no mesh for the wind.
 inline void requireMesh(const Foam::Time& runTime)
 {
@@ -86,6 +103,7 @@ inline void runFluidOnly(const CaseSettings& s, Foam::Time& runTime)
     using Foam::endl;
     using Foam::Info;
     requireMesh(runTime);
+    warnOfFvOptions(runTime);
     WindFlow flow(runTime);
     flow.setBodyForce(drivingForce(s.wind.uStar, flow.height()));
     if (s.coupling.initialFlow == CouplingSettings::InitialFlow::logLaw)
@@ -370,6 +388,7 @@ template <int D> void CoupledRun<D>::run()
          << " bonds" << endl;
 
     requireMesh(runTime_);
+    warnOfFvOptions(runTime_);
     WindFlow flow(runTime_);
     const double d = s_.particles.diameter;
     // (A restart's bed has moved since; its zero plane is the start's, restored below.)
