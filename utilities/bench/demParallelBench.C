@@ -7,6 +7,7 @@
 // rate_N / (N rate_1) and the traffic per rank and step of the timed steps.
 //   mpirun -np 2 demParallelBench [--dim 2|3] [--columns 150] [--rows 20] [--layers 25]
 //                                 [--settle 200] [--steps 4000] [--no-serial]
+//   mpirun -np 2 demParallelBench --pingpong   (latency and bandwidth between ranks 0 and 1)
 // The last line printed (rank 0) is machine-readable:
 //   RESULT dim grains ranks steps serial_s parallel_s efficiency max_ghosts msgs/rank/step
 //          bytes/rank/step wait_s redistribute_s rebuilds
@@ -20,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -107,6 +109,57 @@ double maxOver(double v)
     return v;
 }
 
+// Half the round trip of messages of doubles between ranks 0 and 1, as the decomposition sends
+// them (MPI_Isend, probe, receive): the latency per message and the bandwidth of the model in
+// docs/parallel.md. Prints "PINGPONG bytes seconds_per_message" per size.
+int pingPong()
+{
+    int rank = 0, size = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    if (size < 2)
+    {
+        return 1;
+    }
+    for (const int doubles : {1, 16, 1024, 8192, 65536, 262144})
+    {
+        std::vector<double> buffer(doubles, 1.0);
+        const int repeats = doubles > 10000 ? 200 : 5000;
+        std::vector<double> times;
+        for (int trial = 0; trial < 3; ++trial)
+        {
+            MPI_Barrier(MPI_COMM_WORLD);
+            const double t0 = seconds();
+            for (int k = 0; k < repeats && rank < 2; ++k)
+            {
+                const int other = 1 - rank;
+                MPI_Request request;
+                if (rank == 0)
+                {
+                    MPI_Isend(buffer.data(), doubles, MPI_DOUBLE, other, 1, MPI_COMM_WORLD, &request);
+                    MPI_Wait(&request, MPI_STATUS_IGNORE);
+                }
+                MPI_Status status;
+                MPI_Probe(other, 1, MPI_COMM_WORLD, &status);
+                MPI_Recv(buffer.data(), doubles, MPI_DOUBLE, other, 1, MPI_COMM_WORLD,
+                         MPI_STATUS_IGNORE);
+                if (rank == 1)
+                {
+                    MPI_Isend(buffer.data(), doubles, MPI_DOUBLE, other, 1, MPI_COMM_WORLD, &request);
+                    MPI_Wait(&request, MPI_STATUS_IGNORE);
+                }
+            }
+            times.push_back((seconds() - t0) / (2.0 * repeats));
+        }
+        std::sort(times.begin(), times.end());
+        if (rank == 0)
+        {
+            std::printf("PINGPONG %zu %.4g\n", doubles * sizeof(double), times[1]);
+        }
+    }
+    return 0;
+}
+
 template <int D> int run(const Options& o, dem::Simulation<D> (*build)(const Options&))
 {
     int rank = 0, size = 1;
@@ -187,6 +240,12 @@ int main(int argc, char** argv)
     {
         const std::string key = argv[a];
         const char* value = a + 1 < argc ? argv[a + 1] : "0";
+        if (key == "--pingpong")
+        {
+            const int status = pingPong();
+            MPI_Finalize();
+            return status;
+        }
         if (key == "--no-serial")
         {
             o.serial = false;
