@@ -10,7 +10,7 @@
 //   mpirun -np 2 demParallelBench --pingpong   (latency and bandwidth between ranks 0 and 1)
 // The last line printed (rank 0) is machine-readable:
 //   RESULT dim grains ranks steps serial_s parallel_s efficiency max_ghosts msgs/rank/step
-//          bytes/rank/step wait_s redistribute_s rebuilds
+//          bytes/rank/step wait_s redistribute_s rebuilds slab_m cutoff_m
 #include "Decomposition.H"
 
 #include <mpi.h>
@@ -223,10 +223,11 @@ template <int D> int run(const Options& o, dem::Simulation<D> (*build)(const Opt
                     serialTime, serialRate);
         std::printf("parallel %.3f s  %.3g particle-steps/s  efficiency %.2f\n", parallelTime,
                     parallelRate, parallelRate / (size * serialRate));
-        std::printf("RESULT %d %.0f %d %ld %.4f %.4f %.3f %.0f %.3f %.0f %.4f %.4f %ld\n", D,
+        std::printf("RESULT %d %.0f %d %ld %.4f %.4f %.3f %.0f %.3f %.0f %.4f %.4f %ld %.6g %.6g\n", D,
                     grains, size, o.steps, serialTime, parallelTime,
                     parallelRate / (size * serialRate), maxGhosts, maxMessages / o.steps,
-                    maxBytes / o.steps, maxWait, maxRedistribute, rebuilds);
+                    maxBytes / o.steps, maxWait, maxRedistribute, rebuilds,
+                    sim.box().length[0] / size, parts.cutoff());
     }
     return 0;
 }
