@@ -38,8 +38,14 @@ struct Options
 
 // Diameters d (1 +- 0.05) in a fixed pattern (a monodisperse packing crystallises), and small
 // velocities in another, so that the bed is shaken and contacts open and close.
-double radiusOf(int i, int j, int k) { return 0.5 * d * (0.95 + 0.1 * ((i * 7 + j * 13 + k * 5) % 11) / 10.0); }
-double kick(int a, int m, double scale) { return scale * ((a % m) / (0.5 * (m - 1)) - 1.0); }
+double radiusOf(int i, int j, int k)
+{
+    return 0.5 * d * (0.95 + 0.1 * ((i * 7 + j * 13 + k * 5) % 11) / 10.0);
+}
+double kick(int a, int m, double scale)
+{
+    return scale * ((a % m) / (0.5 * (m - 1)) - 1.0);
+}
 
 dem::Simulation<2> bed2(const Options& o)
 {
@@ -55,8 +61,8 @@ dem::Simulation<2> bed2(const Options& o)
         for (int i = 0; i < o.columns; ++i)
         {
             const double x = (i + 0.5 * (j % 2)) * spacing;
-            const auto g = sim.addGrain(dem::Vec<2>(x, 0.55 * d + j * rowHeight), radiusOf(i, j, 0),
-                                        density);
+            const auto g =
+                sim.addGrain(dem::Vec<2>(x, 0.55 * d + j * rowHeight), radiusOf(i, j, 0), density);
             sim.particles().velocity[g][0] = kick(i * 17 + j * 5, 21, 0.1);
             sim.particles().velocity[g][1] = kick(i * 3 + j * 11, 19, 0.1);
         }
@@ -136,7 +142,8 @@ int pingPong()
                 MPI_Request request;
                 if (rank == 0)
                 {
-                    MPI_Isend(buffer.data(), doubles, MPI_DOUBLE, other, 1, MPI_COMM_WORLD, &request);
+                    MPI_Isend(buffer.data(), doubles, MPI_DOUBLE, other, 1, MPI_COMM_WORLD,
+                              &request);
                     MPI_Wait(&request, MPI_STATUS_IGNORE);
                 }
                 MPI_Status status;
@@ -145,7 +152,8 @@ int pingPong()
                          MPI_STATUS_IGNORE);
                 if (rank == 1)
                 {
-                    MPI_Isend(buffer.data(), doubles, MPI_DOUBLE, other, 1, MPI_COMM_WORLD, &request);
+                    MPI_Isend(buffer.data(), doubles, MPI_DOUBLE, other, 1, MPI_COMM_WORLD,
+                              &request);
                     MPI_Wait(&request, MPI_STATUS_IGNORE);
                 }
             }
@@ -203,11 +211,11 @@ template <int D> int run(const Options& o, dem::Simulation<D> (*build)(const Opt
     {
         if (r == rank)
         {
-            std::printf("rank %d: %zu grains, %zu ghosts, %ld migrated, %ld rebuilds, %.0f messages,"
-                        " %.3g MB sent, %.3f s (%.3f s in messages, %.3f s redistributing)\n",
-                        rank, sim.ownedGrains(), parts.ghosts(),
-                        after.migrated - before.migrated, rebuilds, messages, bytes / 1e6,
-                        localTime, wait, redistribute);
+            std::printf(
+                "rank %d: %zu grains, %zu ghosts, %ld migrated, %ld rebuilds, %.0f messages,"
+                " %.3g MB sent, %.3f s (%.3f s in messages, %.3f s redistributing)\n",
+                rank, sim.ownedGrains(), parts.ghosts(), after.migrated - before.migrated, rebuilds,
+                messages, bytes / 1e6, localTime, wait, redistribute);
             std::fflush(stdout);
         }
         MPI_Barrier(MPI_COMM_WORLD);
@@ -223,8 +231,8 @@ template <int D> int run(const Options& o, dem::Simulation<D> (*build)(const Opt
                     serialTime, serialRate);
         std::printf("parallel %.3f s  %.3g particle-steps/s  efficiency %.2f\n", parallelTime,
                     parallelRate, parallelRate / (size * serialRate));
-        std::printf("RESULT %d %.0f %d %ld %.4f %.4f %.3f %.0f %.3f %.0f %.4f %.4f %ld %.6g %.6g\n", D,
-                    grains, size, o.steps, serialTime, parallelTime,
+        std::printf("RESULT %d %.0f %d %ld %.4f %.4f %.3f %.0f %.3f %.0f %.4f %.4f %ld %.6g %.6g\n",
+                    D, grains, size, o.steps, serialTime, parallelTime,
                     parallelRate / (size * serialRate), maxGhosts, maxMessages / o.steps,
                     maxBytes / o.steps, maxWait, maxRedistribute, rebuilds,
                     sim.box().length[0] / size, parts.cutoff());
