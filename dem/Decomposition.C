@@ -536,21 +536,7 @@ template <int D> void Decomposition<D>::afterBuild(Simulation<D>& sim)
         {
             continue;
         }
-        bool found = false;
-        for (int pass = 0; pass < 2 && !found; ++pass)
-        {
-            const int i = pass == 0 ? a->second : b->second;
-            const int j = pass == 0 ? b->second : a->second;
-            for (int k = list.offset[i]; k < list.offset[i + 1]; ++k)
-            {
-                if (list.partner[k] == j)
-                {
-                    list.shear[k] = pass == 0 ? c.shear : VecD(-c.shear);
-                    found = true;
-                    break;
-                }
-            }
-        }
+        list.setSpring(a->second, b->second, c.shear); // false: the pair moved apart
     }
     for (const auto& rec : bonds_)
     {

@@ -39,6 +39,25 @@ public:
     std::size_t builds() const { return builds_; }
     double cellSize(int axis) const { return cellSize_[axis]; }
 
+    // Sets the tangential spring of the pair (i, j), listed in either grain's row (the spring
+    // is the one seen from i); false if the pair is not in the list.
+    bool setSpring(int i, int j, const VecD& spring)
+    {
+        for (int pass = 0; pass < 2; ++pass)
+        {
+            const int row = pass == 0 ? i : j, other = pass == 0 ? j : i;
+            for (int k = offset[row]; k < offset[row + 1]; ++k)
+            {
+                if (partner[k] == other)
+                {
+                    shear[k] = pass == 0 ? spring : VecD(-spring);
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
     // Empties the list so that the next build carries no spring over by index (the grains were
     // renumbered; the caller restores the springs by grain id).
     void forgetHistory()

@@ -185,22 +185,7 @@ template <int D> void Simulation<D>::restoreState(const std::vector<ContactRecor
         {
             throw InputError("contactHistory", "a contact names a grain that does not exist");
         }
-        bool found = false;
-        for (int pass = 0; pass < 2 && !found; ++pass)
-        {
-            const int i = pass == 0 ? a->second : b->second;
-            const int j = pass == 0 ? b->second : a->second;
-            for (int k = list.offset[i]; k < list.offset[i + 1]; ++k)
-            {
-                if (list.partner[k] == j)
-                {
-                    list.shear[k] = pass == 0 ? rec.shear : VecD(-rec.shear);
-                    found = true;
-                    break;
-                }
-            }
-        }
-        if (!found)
+        if (!list.setSpring(a->second, b->second, rec.shear))
         {
             throw InputError("contactHistory", "a saved contact is not among the neighbours");
         }

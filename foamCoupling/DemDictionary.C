@@ -62,6 +62,17 @@ const Keys ignoredTopKeys{"FoamFile"};
 
 const char* const contactModels[] = {"linearSpringDashpot"};
 
+// The dictionary spellings of every value of an enum (name() of each).
+template <class Enum, std::size_t N> Keys namesOf(const Enum (&values)[N])
+{
+    Keys names;
+    for (Enum v : values)
+    {
+        names.emplace_back(name(v));
+    }
+    return names;
+}
+
 std::string join(const Keys& words, const std::string& separator = " ")
 {
     std::string s;
@@ -519,12 +530,7 @@ WindSettings readWindSettings(const Foam::dictionary& wind)
     w.kappa = s.number("kappa");
     w.roughness = s.number("roughness");
     w.zeroPlaneDepth = s.number("zeroPlaneDepth");
-    Keys models;
-    for (DragModel m : dragModels)
-    {
-        models.emplace_back(name(m));
-    }
-    w.dragModel = dragModels[s.choice("dragModel", models)];
+    w.dragModel = dragModels[s.choice("dragModel", namesOf(dragModels))];
     w.exposureInterval = static_cast<int>(s.integer("exposureInterval", 1, 1000000));
     s.check(
         [&]
@@ -540,13 +546,8 @@ WindSettings readWindSettings(const Foam::dictionary& wind)
 CouplingSettings readCouplingSettings(const Foam::dictionary& coupling)
 {
     const Section s(coupling, couplingKeys);
-    Keys modes;
-    for (CouplingMode m : couplingModes)
-    {
-        modes.emplace_back(name(m));
-    }
     CouplingSettings c;
-    c.mode = couplingModes[s.choice("mode", modes)];
+    c.mode = couplingModes[s.choice("mode", namesOf(couplingModes))];
     if (c.coupled())
     {
         c.interval = static_cast<int>(s.integer("interval", 0, 1000000));

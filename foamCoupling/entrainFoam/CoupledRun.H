@@ -417,10 +417,8 @@ template <int D> void CoupledRun<D>::run()
     GrainFlowExchange<D> exchange(flow, sim.box(), z0);
     writeFoamFile();
 
-    dem::LogLawWind wind{uStar, s_.wind.kappa, z0, bed.zeroPlane};
-    const dem::FluidProperties fluid{s_.fluid.density, s_.fluid.kinematicViscosity};
-    dem::WindDrag<D> drag(wind, fluid, 0.1 * s_.smallestDiameter(), s_.wind.exposureInterval,
-                          sim.box());
+    dem::WindDrag<D> drag = caseWindDrag(s_, bed.zeroPlane, sim.box());
+    const dem::FluidProperties& fluid = drag.fluid();
     dem::EntrainmentMonitor<D> monitor(bed.surfaceHeight);
     if (restart_)
     {
@@ -484,9 +482,9 @@ template <int D> void CoupledRun<D>::run()
     for (long k = 0; k < spinUpSteps; ++k)
     {
         ++runTime_;
-        exchangeClock_.time([&] { exchange.interpolate(sim.particles(), fluidVelocity); });
-        if (twoWay)
+        if (twoWay) // (in oneWay the held grains need no wind)
         {
+            exchangeClock_.time([&] { exchange.interpolate(sim.particles(), fluidVelocity); });
             // The held grains' drag, without disturbing the forces the next DEM step starts from.
             auto& force = sim.particles().force;
             const std::vector<dem::Vec<D>> kept(force.begin(), force.end());

@@ -19,6 +19,17 @@
 namespace entrain
 {
 
+// The grains' drag of a case (wind/..., fluid/...): the log law over the zero plane y0, which the
+// coupled modes replace by the flow's velocity (WindDrag::setFluidVelocity).
+template <int D>
+dem::WindDrag<D> caseWindDrag(const CaseSettings& s, double zeroPlane, const dem::Box<D>& box)
+{
+    const dem::LogLawWind wind{s.wind.uStar, s.wind.kappa, s.roughnessLength(), zeroPlane};
+    const dem::FluidProperties fluid{s.fluid.density, s.fluid.kinematicViscosity};
+    return dem::WindDrag<D>(wind, fluid, 0.1 * s.smallestDiameter(), s.wind.exposureInterval,
+                            box);
+}
+
 // The figures of summary.json that every mode reports: the wind, the run's times, the bed.
 template <int D>
 RunFigures runFigures(const dem::Simulation<D>& sim, const dem::BedSummary& bed,

@@ -80,10 +80,8 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
     }
     Info << endl;
 
-    dem::LogLawWind wind{s.wind.uStar, s.wind.kappa, s.roughnessLength(), bed.zeroPlane};
-    const dem::FluidProperties fluid{s.fluid.density, s.fluid.kinematicViscosity};
-    dem::WindDrag<D> drag(wind, fluid, 0.1 * s.smallestDiameter(), s.wind.exposureInterval,
-                          sim.box());
+    dem::WindDrag<D> drag = entrain::caseWindDrag(s, bed.zeroPlane, sim.box());
+    dem::LogLawWind wind = drag.wind();
     dem::EntrainmentMonitor<D> monitor(bed.surfaceHeight);
     if (restart)
     {
