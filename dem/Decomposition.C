@@ -149,19 +149,6 @@ template <int D> ContactRecord<D> getContact(Reader& r)
     return c;
 }
 
-template <class T> void eraseFlagged(std::vector<T>& v, const std::vector<bool>& remove)
-{
-    std::size_t out = 0;
-    for (std::size_t i = 0; i < v.size(); ++i)
-    {
-        if (!remove[i])
-        {
-            v[out++] = v[i];
-        }
-    }
-    v.resize(out);
-}
-
 // All ranks' arrays, concatenated in rank order, on rank 0.
 std::vector<double> gatherToRoot(const std::vector<double>& local, MPI_Comm comm)
 {

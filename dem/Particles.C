@@ -54,19 +54,6 @@ template <int D> void Particles<D>::clear()
 
 namespace
 {
-template <class T> void eraseFlagged(std::vector<T>& v, const std::vector<bool>& remove)
-{
-    std::size_t out = 0;
-    for (std::size_t i = 0; i < v.size(); ++i)
-    {
-        if (!remove[i])
-        {
-            v[out++] = v[i];
-        }
-    }
-    v.resize(out);
-}
-
 template <class T> void reorder(std::vector<T>& v, const std::vector<std::size_t>& order)
 {
     std::vector<T> out;

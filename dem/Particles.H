@@ -52,4 +52,18 @@ public:
     static double sphereMass(double r, double density);
 };
 
+// Removes the elements of v whose flag in remove is set, keeping the order of the others.
+template <class T> void eraseFlagged(std::vector<T>& v, const std::vector<bool>& remove)
+{
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < v.size(); ++i)
+    {
+        if (!remove[i])
+        {
+            v[out++] = v[i];
+        }
+    }
+    v.resize(out);
+}
+
 } // namespace dem
