@@ -69,7 +69,7 @@ enum Tag : int
     tagForces = 704
 };
 
-// What a ghost needs: its identity, its inertia and its kinematic state.
+// What a ghost needs: its identity, its inertia, its kinematic state and its wind state.
 template <int D> void putGrain(Writer& w, const Particles<D>& p, std::size_t i, const Vec<D>& x)
 {
     w.put(static_cast<double>(p.id[i]));
@@ -81,6 +81,10 @@ template <int D> void putGrain(Writer& w, const Particles<D>& p, std::size_t i, 
     w.put(x);
     w.put(p.velocity[i]);
     w.put(p.angularVelocity[i]);
+    w.put(p.exposure[i]);
+    w.put(static_cast<double>(p.entrained[i]));
+    w.put(p.fluidVelocity[i]);
+    w.put(p.dragImpulse[i]);
 }
 
 template <int D> void getGrain(Reader& r, Particles<D>& p)
@@ -101,6 +105,12 @@ template <int D> void getGrain(Reader& r, Particles<D>& p)
     p.angularVelocity.push_back(w);
     p.force.push_back(Vec<D>::Zero());
     p.torque.push_back(Space<D>::zeroSpin());
+    p.exposure.push_back(r.get());
+    p.entrained.push_back(static_cast<std::uint8_t>(r.get()));
+    r.get(v);
+    p.fluidVelocity.push_back(v);
+    r.get(v);
+    p.dragImpulse.push_back(v);
 }
 
 template <int D> void putBond(Writer& w, const BondRecord<D>& rec)
@@ -691,30 +701,7 @@ template <int D> double Decomposition<D>::globalMax(double local) const
 
 template <int D> Particles<D> Decomposition<D>::gatherGrains() const
 {
-    const auto& p = sim_.particles_;
-    std::vector<double> local;
-    Writer w{local};
-    for (std::size_t i = 0; i < sim_.ownedGrains(); ++i)
-    {
-        putGrain(w, p, i, sim_.box_.wrap(p.position[i]));
-        w.put(p.force[i]);
-        w.put(p.torque[i]);
-    }
-    const auto all = gatherToRoot(local, comm_);
-    Particles<D> out;
-    Reader r{all};
-    while (r.at < all.size())
-    {
-        getGrain(r, out);
-        r.get(out.force.back());
-        r.get(out.torque.back());
-    }
-    std::vector<std::size_t> order(out.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(),
-              [&](std::size_t a, std::size_t b) { return out.id[a] < out.id[b]; });
-    out.permute(order);
-    return out;
+    return gatherSimulation().particles();
 }
 
 template <int D> std::vector<BondRecord<D>> Decomposition<D>::gatherBonds() const
@@ -762,6 +749,82 @@ template <int D> std::vector<ContactRecord<D>> Decomposition<D>::gatherContacts(
               [](const auto& a, const auto& b)
               { return std::make_pair(a.idA, a.idB) < std::make_pair(b.idA, b.idB); });
     return out;
+}
+
+template <int D> std::vector<double> Decomposition<D>::gather(const std::vector<double>& local) const
+{
+    return gatherToRoot(local, comm_);
+}
+
+template <int D> Simulation<D> Decomposition<D>::gatherSimulation() const
+{
+    // The grains with their wall springs, sorted by id.
+    const auto& p = sim_.particles_;
+    std::vector<double> local;
+    Writer w{local};
+    for (std::size_t i = 0; i < sim_.ownedGrains(); ++i)
+    {
+        putGrain(w, p, i, sim_.box_.wrap(p.position[i]));
+        w.put(p.force[i]);
+        w.put(p.torque[i]);
+        w.put(sim_.wallShear_[0][i]);
+        w.put(sim_.wallShear_[1][i]);
+    }
+    const auto all = gatherToRoot(local, comm_);
+    const auto bonds = gatherBonds();
+    const auto contacts = gatherContacts();
+    const std::size_t broken = globalBondsBroken();
+
+    Simulation<D> whole(sim_.box_, sim_.contact_, sim_.settings_);
+    if (rank_ != 0)
+    {
+        return whole;
+    }
+    auto& q = whole.particles_;
+    std::vector<VecD> shear[2];
+    Reader r{all};
+    while (r.at < all.size())
+    {
+        getGrain(r, q);
+        r.get(q.force.back());
+        r.get(q.torque.back());
+        for (auto& s : shear)
+        {
+            s.emplace_back();
+            r.get(s.back());
+        }
+    }
+    std::vector<std::size_t> order(q.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return q.id[a] < q.id[b]; });
+    q.permute(order);
+    for (int wall = 0; wall < 2; ++wall)
+    {
+        for (std::size_t k = 0; k < order.size(); ++k)
+        {
+            whole.wallShear_[wall].push_back(shear[wall][order[k]]);
+        }
+    }
+    std::unordered_map<std::int64_t, int> index;
+    for (std::size_t i = 0; i < q.size(); ++i)
+    {
+        index[q.id[i]] = static_cast<int>(i);
+    }
+    whole.bondParameters_ = sim_.bondParameters_;
+    for (const auto& rec : bonds)
+    {
+        Bond<D> b = rec.bond;
+        b.i = index.at(rec.idI);
+        b.j = index.at(rec.idJ);
+        whole.bonds_.push_back(b);
+    }
+    whole.bondsBroken_ = broken;
+    whole.skin_ = sim_.skin_;
+    whole.dt_ = sim_.dt_;
+    whole.timeStepChecked_ = sim_.timeStepChecked_;
+    whole.setTime(sim_.time_, sim_.steps_);
+    whole.restoreState(contacts);
+    return whole;
 }
 
 template class Decomposition<2>;

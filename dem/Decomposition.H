@@ -75,6 +75,13 @@ public:
     Particles<D> gatherGrains() const;
     std::vector<BondRecord<D>> gatherBonds() const;
     std::vector<ContactRecord<D>> gatherContacts() const;
+    // The whole system as one serial simulation on rank 0 (grains by id with their wall springs,
+    // bonds, springs, time, step count, broken bonds), for writing files; on the other ranks an
+    // empty one. Collective.
+    Simulation<D> gatherSimulation() const;
+    // Every rank's values, concatenated in rank order, on rank 0 (empty elsewhere). Collective.
+    std::vector<double> gather(const std::vector<double>& local) const;
+    MPI_Comm communicator() const { return comm_; }
 
     // GhostExchange: called by the engine.
     void redistribute(Simulation<D>& sim) override;

@@ -4,23 +4,23 @@
 #include "Error.H"
 
 #include <cmath>
+#include <string>
 #include <unordered_set>
 
 namespace dem
 {
 
-template <int D> std::size_t EntrainmentMonitor<D>::check(const Simulation<D>& sim)
+template <int D> std::size_t EntrainmentMonitor<D>::check(Simulation<D>& sim)
 {
-    const auto& p = sim.particles();
-    entrained_.resize(p.size(), false);
+    auto& p = sim.particles();
     std::size_t found = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
     {
-        if (entrained_[i] || p.position[i][verticalAxis] - p.radius[i] <= surface_)
+        if (p.entrained[i] || p.position[i][verticalAxis] - p.radius[i] <= surface_)
         {
             continue;
         }
-        entrained_[i] = true;
+        p.entrained[i] = 1;
         TakeoffEvent<D> e;
         e.time = sim.time();
         e.id = p.id[i];
@@ -37,8 +37,7 @@ template <int D> std::size_t EntrainmentMonitor<D>::check(const Simulation<D>& s
 }
 
 template <int D>
-void EntrainmentMonitor<D>::restore(const Simulation<D>& sim,
-                                    const std::vector<TakeoffEvent<D>>& events)
+void EntrainmentMonitor<D>::restore(Simulation<D>& sim, const std::vector<TakeoffEvent<D>>& events)
 {
     events_ = events;
     std::unordered_set<std::int64_t> ids;
@@ -46,11 +45,10 @@ void EntrainmentMonitor<D>::restore(const Simulation<D>& sim,
     {
         ids.insert(e.id);
     }
-    const auto& p = sim.particles();
-    entrained_.assign(p.size(), false);
+    auto& p = sim.particles();
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        entrained_[i] = ids.count(p.id[i]) > 0;
+        p.entrained[i] = ids.count(p.id[i]) > 0;
     }
 }
 
@@ -58,7 +56,7 @@ template <int D> std::size_t EntrainmentMonitor<D>::airborne(const Simulation<D>
 {
     const auto& p = sim.particles();
     std::size_t n = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
     {
         n += p.position[i][verticalAxis] - p.radius[i] > surface_;
     }
@@ -78,68 +76,57 @@ WindDrag<D>::WindDrag(const LogLawWind& wind, const FluidProperties& fluid, doub
     requireInRange("wind/exposureInterval", exposureInterval, 1, 1e9);
 }
 
-template <int D> void WindDrag<D>::apply(Simulation<D>& sim, const std::vector<bool>* entrained)
+template <int D>
+void WindDrag<D>::restoreExposure(Particles<D>& p, const std::vector<double>& fraction,
+                                  long lastUpdate)
+{
+    if (fraction.size() != p.size())
+    {
+        throw InputError("restart", "the exposure of " + std::to_string(fraction.size()) +
+                                        " grains was saved for " + std::to_string(p.size()));
+    }
+    p.exposure = fraction;
+    lastUpdate_ = lastUpdate;
+}
+
+template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
 {
     auto& p = sim.particles();
-    if (relaxation_.size() != p.size())
+    if (lastUpdate_ < 0 || sim.steps() - lastUpdate_ >= interval_)
     {
-        relaxation_.resize(p.size());
-        for (std::size_t i = 0; i < p.size(); ++i)
-        {
-            const double d = 2.0 * p.radius[i];
-            const double density = p.mass[i] / Particles<D>::sphereMass(p.radius[i], 1.0);
-            relaxation_[i] = drag::relaxationTime(density, d, fluid_);
-        }
-    }
-    if (lastUpdate_ < 0 || exposed_.size() != p.size() || sim.steps() - lastUpdate_ >= interval_)
-    {
-        map_.compute(p, exposed_);
+        // Owned grains and ghosts: a ghost can hide the edge of an owned grain.
+        map_.compute(p, p.exposure);
         lastUpdate_ = sim.steps();
     }
     total_.setZero();
-    if (fluidVelocity_)
-    {
-        applyFluid(sim, entrained);
-        return;
-    }
-    if (wind_.uStar <= 0.0)
+    if (!useFluid_ && wind_.uStar <= 0.0)
     {
         return;
     }
-    for (std::size_t i = 0; i < p.size(); ++i)
+    const double dt = sim.timeStep();
+    for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
     {
-        if (!feelsWind(i, entrained))
+        if (!feelsWind(p, i))
         {
             continue;
         }
         Vec<D> slip = -p.velocity[i];
-        slip[0] += wind_.velocity(p.position[i][verticalAxis]);
-        const Vec<D> f = drag::force(p.mass[i], 2.0 * p.radius[i], relaxation_[i],
-                                     fluid_.kinematicViscosity, slip);
-        p.force[i] += f;
-        total_ += f;
-    }
-}
-
-template <int D>
-void WindDrag<D>::applyFluid(Simulation<D>& sim, const std::vector<bool>* entrained)
-{
-    auto& p = sim.particles();
-    const std::vector<Vec<D>>& u = *fluidVelocity_;
-    impulse_.resize(p.size(), Vec<D>::Zero());
-    const double dt = sim.timeStep();
-    for (std::size_t i = 0; i < p.size(); ++i)
-    {
-        if (!feelsWind(i, entrained))
+        if (useFluid_)
         {
-            continue;
+            slip += p.fluidVelocity[i];
         }
-        const Vec<D> slip = (i < u.size() ? u[i] : Vec<D>::Zero()) - p.velocity[i];
-        const Vec<D> f = drag::force(p.mass[i], 2.0 * p.radius[i], relaxation_[i],
+        else
+        {
+            slip[0] += wind_.velocity(p.position[i][verticalAxis]);
+        }
+        const Vec<D> f = drag::force(p.mass[i], 2.0 * p.radius[i], relaxationTime(p, i),
                                      fluid_.kinematicViscosity, slip);
         p.force[i] += f;
         total_ += f;
-        impulse_[i] += f * dt;
+        if (useFluid_)
+        {
+            p.dragImpulse[i] += f * dt;
+        }
     }
 }
 

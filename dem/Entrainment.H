@@ -36,22 +36,21 @@ public:
     // surfaceHeight [m]: the mean top of the initial surface grains.
     explicit EntrainmentMonitor(double surfaceHeight) : surface_(surfaceHeight) {}
 
-    // Records the grains that took off since the last call; returns how many did.
-    std::size_t check(const Simulation<D>& sim);
+    // Records this rank's grains that took off since the last call and flags them
+    // (particles().entrained); returns how many did.
+    std::size_t check(Simulation<D>& sim);
 
+    // This rank's events, in the order they were found.
     const std::vector<TakeoffEvent<D>>& events() const { return events_; }
     std::vector<TakeoffEvent<D>>& events() { return events_; }
-    // Entrained flags by local index (valid while the grains are not reordered).
-    const std::vector<bool>& entrained() const { return entrained_; }
-    // Restores the flags after a restart, from the ids of the recorded events.
-    void restore(const Simulation<D>& sim, const std::vector<TakeoffEvent<D>>& events);
+    // After a restart: the events so far, and the flags of the grains they name (by id).
+    void restore(Simulation<D>& sim, const std::vector<TakeoffEvent<D>>& events);
     double surfaceHeight() const { return surface_; }
-    // Grains whose bottom is above the surface now (airborne or rolling on top).
+    // This rank's grains whose bottom is above the surface now (airborne or rolling on top).
     std::size_t airborne(const Simulation<D>& sim) const;
 
 private:
     double surface_;
-    std::vector<bool> entrained_;
     std::vector<TakeoffEvent<D>> events_;
 };
 
@@ -62,53 +61,48 @@ public:
     WindDrag(const LogLawWind& wind, const FluidProperties& fluid, double columnWidth,
              int exposureInterval, const Box<D>& box);
 
-    // Adds the drag to the exposed grains (called once per step as a Simulation force hook).
-    void apply(Simulation<D>& sim, const std::vector<bool>* entrained);
+    // Adds the drag to this rank's exposed and entrained grains (once per step, as a Simulation
+    // force hook); recomputes the exposure (particles().exposure) every exposureInterval steps.
+    void apply(Simulation<D>& sim);
 
     void setWind(const LogLawWind& wind) { wind_ = wind; }
     const LogLawWind& wind() const { return wind_; }
-    const std::vector<double>& exposedFraction() const { return exposed_; }
     // The DEM step of the last exposure update, and a restart's way back to the same state.
     long lastUpdate() const { return lastUpdate_; }
-    void restoreExposure(const std::vector<double>& fraction, long lastUpdate)
-    {
-        exposed_ = fraction;
-        lastUpdate_ = lastUpdate;
-    }
-    // Total drag force [N] of the last step (for momentum checks).
+    void restoreExposure(Particles<D>& p, const std::vector<double>& fraction, long lastUpdate);
+    // Total drag force [N] on this rank's grains in the last step (for momentum checks).
     const Vec<D>& totalForce() const { return total_; }
 
-    // Coupled modes: the fluid velocity [m/s] at each grain's centre, set by the flow solver
-    // before the DEM sub-steps of a fluid step, replaces the log law (nullptr: the log law).
-    // While it is set, the drag impulse of every step (force times time step) is summed per
-    // grain, so that the flow can take back exactly what the grains received.
-    void setFluidVelocity(const std::vector<Vec<D>>* velocity) { fluidVelocity_ = velocity; }
-    // [N s] drag impulse of each grain since the last clearImpulses.
-    const std::vector<Vec<D>>& impulses() const { return impulse_; }
-    void clearImpulses() { std::fill(impulse_.begin(), impulse_.end(), Vec<D>::Zero()); }
-    // The grains that feel the wind: exposed, or entrained (flying) ones.
-    bool feelsWind(std::size_t i, const std::vector<bool>* entrained) const
+    // Coupled modes: the fluid velocity at each grain's centre (particles().fluidVelocity, set
+    // by the flow solver before the DEM sub-steps of a fluid step) replaces the log law. While
+    // it does, the drag impulse of every step (force times time step) is summed per grain
+    // (particles().dragImpulse), so that the flow can take back exactly what the grains received.
+    void useFluidVelocity(bool use) { useFluid_ = use; }
+    static void clearImpulses(Particles<D>& p)
     {
-        return (i < exposed_.size() && exposed_[i] > 0.0) ||
-               (entrained && i < entrained->size() && (*entrained)[i]);
+        std::fill(p.dragImpulse.begin(), p.dragImpulse.end(), Vec<D>::Zero());
     }
-    // [s] the drag relaxation time of grain i (Stokes, eq. 2), known after the first apply.
-    double relaxationTime(std::size_t i) const { return relaxation_[i]; }
+    // The grains that feel the wind: exposed, or entrained (flying) ones.
+    static bool feelsWind(const Particles<D>& p, std::size_t i)
+    {
+        return p.exposure[i] > 0.0 || p.entrained[i];
+    }
+    // [s] the drag relaxation time of grain i (Stokes, eq. 2).
+    double relaxationTime(const Particles<D>& p, std::size_t i) const
+    {
+        const double density = p.mass[i] / Particles<D>::sphereMass(p.radius[i], 1.0);
+        return drag::relaxationTime(density, 2.0 * p.radius[i], fluid_);
+    }
     const FluidProperties& fluid() const { return fluid_; }
 
 private:
-    void applyFluid(Simulation<D>& sim, const std::vector<bool>* entrained);
-
     LogLawWind wind_;
     FluidProperties fluid_;
     ExposureMap<D> map_;
     int interval_;
     long lastUpdate_ = -1;
-    std::vector<double> exposed_;
-    std::vector<double> relaxation_; // [s] per grain
     Vec<D> total_ = Vec<D>::Zero();
-    const std::vector<Vec<D>>* fluidVelocity_ = nullptr;
-    std::vector<Vec<D>> impulse_;
+    bool useFluid_ = false;
 };
 
 } // namespace dem

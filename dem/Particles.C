@@ -28,6 +28,10 @@ std::size_t Particles<D>::add(const VecD& x, double r, double density, Group g,
     inverseInertia.push_back(1.0 / (0.4 * m * r * r));
     group.push_back(g);
     id.push_back(globalId);
+    exposure.push_back(0.0);
+    entrained.push_back(0);
+    fluidVelocity.push_back(VecD::Zero());
+    dragImpulse.push_back(VecD::Zero());
     return size() - 1;
 }
 
@@ -44,6 +48,10 @@ template <int D> void Particles<D>::reserve(std::size_t n)
     inverseInertia.reserve(n);
     group.reserve(n);
     id.reserve(n);
+    exposure.reserve(n);
+    entrained.reserve(n);
+    fluidVelocity.reserve(n);
+    dragImpulse.reserve(n);
 }
 
 template <int D> void Particles<D>::clear()
@@ -80,6 +88,10 @@ template <int D> void Particles<D>::removeIf(const std::vector<bool>& remove)
     eraseFlagged(inverseInertia, remove);
     eraseFlagged(group, remove);
     eraseFlagged(id, remove);
+    eraseFlagged(exposure, remove);
+    eraseFlagged(entrained, remove);
+    eraseFlagged(fluidVelocity, remove);
+    eraseFlagged(dragImpulse, remove);
 }
 
 template <int D> void Particles<D>::permute(const std::vector<std::size_t>& order)
@@ -96,6 +108,10 @@ template <int D> void Particles<D>::permute(const std::vector<std::size_t>& orde
     reorder(inverseInertia, order);
     reorder(group, order);
     reorder(id, order);
+    reorder(exposure, order);
+    reorder(entrained, order);
+    reorder(fluidVelocity, order);
+    reorder(dragImpulse, order);
 }
 
 template class Particles<2>;

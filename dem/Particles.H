@@ -35,6 +35,11 @@ public:
     std::vector<double> inverseInertia; // [1/(kg m^2)] of a solid sphere, I = 2/5 m r^2
     std::vector<Group> group;
     std::vector<std::int64_t> id; // global id, unique and stable for the life of a grain
+    // The wind's state of each grain (dem/Entrainment.H), carried with it to another rank:
+    std::vector<double> exposure;        // [-] share of the grain's plan seen from above
+    std::vector<std::uint8_t> entrained; // 1 once the grain has taken off
+    std::vector<VecD> fluidVelocity;     // [m/s] coupled modes: the flow at the grain's centre
+    std::vector<VecD> dragImpulse;       // [N s] coupled modes: drag impulse since last cleared
 
     std::size_t size() const { return position.size(); }
     bool empty() const { return position.empty(); }

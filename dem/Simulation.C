@@ -289,6 +289,7 @@ template <int D> void Simulation<D>::rebuild()
         exchange_->afterBuild(*this);
     }
     positionAtBuild_ = p.position;
+    rebuildDue_ = false;
     // Grains that can touch a wall before the next rebuild (they move less than half the skin).
     const double height = box_.length[verticalAxis];
     wallCandidates_.clear();
@@ -587,6 +588,10 @@ template <int D> void Simulation<D>::step()
     {
         rebuild();
         computeForces(false);
+    }
+    else if (rebuildDue_)
+    {
+        rebuild();
     }
     halfKickAndDrift();
     bool moved = !(4.0 * maxDisplacement2_ <= skin_ * skin_); // more than half the skin, or NaN

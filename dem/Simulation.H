@@ -95,10 +95,12 @@ public:
     const NeighbourList<D>& neighbours() const { return list_; }
     std::size_t ownedGrains() const { return particles_.size() - ghosts_; }
     // Attaches a decomposition (non-owning; it detaches itself when destroyed); nullptr detaches.
+    // The next step starts with a rebuild; forces that were valid stay valid (those of the owned
+    // grains are their whole forces), so that a decomposed run starts as the serial one would.
     void setExchange(GhostExchange<D>* exchange)
     {
         exchange_ = exchange;
-        forcesValid_ = false;
+        rebuildDue_ = true;
     }
 
     // Adds a grain at rest; returns its index. Invalidates forces and the neighbour list.
@@ -191,6 +193,7 @@ private:
     double time_ = 0.0;
     long steps_ = 0;
     bool forcesValid_ = false;
+    bool rebuildDue_ = false; // the neighbour list is not of the current grains
     bool timeStepChecked_ = false;
     double maxDisplacement2_ = 0.0;
     GhostExchange<D>* exchange_ = nullptr;

@@ -42,9 +42,7 @@ void header(std::ostream& os, std::size_t points, std::size_t lines)
 } // namespace
 
 template <int D>
-void writeGrainsVtp(const std::string& path, const Simulation<D>& sim,
-                    const std::vector<double>& exposed, const std::vector<bool>& entrained,
-                    int rank)
+void writeGrainsVtp(const std::string& path, const Simulation<D>& sim, const std::vector<int>& rank)
 {
     const auto& p = sim.particles();
     const std::size_t n = p.size();
@@ -96,12 +94,12 @@ void writeGrainsVtp(const std::string& path, const Simulation<D>& sim,
     os << "</DataArray>\n<DataArray type=\"Float64\" Name=\"exposed\" format=\"ascii\">\n";
     for (std::size_t i = 0; i < n; ++i)
     {
-        os << (i < exposed.size() ? exposed[i] : 0.0) << '\n';
+        os << p.exposure[i] << '\n';
     }
     os << "</DataArray>\n<DataArray type=\"Int32\" Name=\"entrained\" format=\"ascii\">\n";
     for (std::size_t i = 0; i < n; ++i)
     {
-        os << (i < entrained.size() && entrained[i] ? 1 : 0) << '\n';
+        os << int(p.entrained[i]) << '\n';
     }
     os << "</DataArray>\n<DataArray type=\"Int64\" Name=\"id\" format=\"ascii\">\n";
     for (auto id : p.id)
@@ -111,7 +109,7 @@ void writeGrainsVtp(const std::string& path, const Simulation<D>& sim,
     os << "</DataArray>\n<DataArray type=\"Int32\" Name=\"rank\" format=\"ascii\">\n";
     for (std::size_t i = 0; i < n; ++i)
     {
-        os << rank << '\n';
+        os << (i < rank.size() ? rank[i] : 0) << '\n';
     }
     os << "</DataArray>\n</PointData>\n</Piece>\n</PolyData>\n</VTKFile>\n";
     replaceFile(path, os.str());
@@ -198,10 +196,8 @@ void PvdSeries::add(double time, const std::string& file)
     replaceFile(path_, os.str());
 }
 
-template void writeGrainsVtp(const std::string&, const Simulation<2>&, const std::vector<double>&,
-                             const std::vector<bool>&, int);
-template void writeGrainsVtp(const std::string&, const Simulation<3>&, const std::vector<double>&,
-                             const std::vector<bool>&, int);
+template void writeGrainsVtp(const std::string&, const Simulation<2>&, const std::vector<int>&);
+template void writeGrainsVtp(const std::string&, const Simulation<3>&, const std::vector<int>&);
 template void writeBondsVtp(const std::string&, const Simulation<2>&);
 template void writeBondsVtp(const std::string&, const Simulation<3>&);
 

@@ -1,7 +1,8 @@
 // ParaView output of the grains and the bonds: VTK XML PolyData files (.vtp, ASCII) and a .pvd
 // series that lists them by time, so that ParaView opens the whole run as one time series.
 //   grains: points at the centres, with radius, velocity, angularVelocity, group (0 sand,
-//           1 crust), exposed (visible share), entrained (0/1), id, rank
+//           1 crust), exposed (visible share), entrained (0/1), id, rank (the MPI rank that
+//           owns the grain)
 //   bonds:  one line per intact bond, with force (on the first grain) [N], sigmaRatio = sigma/sigma_c,
 //           tauRatio = tau/tau_c; broken bonds leave the series at the step they break
 #pragma once
@@ -15,11 +16,10 @@
 namespace dem
 {
 
-// exposed and entrained may be empty (written as zeros).
+// rank: the owner of each grain (empty: rank 0 for all).
 template <int D>
 void writeGrainsVtp(const std::string& path, const Simulation<D>& sim,
-                    const std::vector<double>& exposed, const std::vector<bool>& entrained,
-                    int rank = 0);
+                    const std::vector<int>& rank = {});
 
 template <int D> void writeBondsVtp(const std::string& path, const Simulation<D>& sim);
 

@@ -79,25 +79,25 @@ Foam::label GrainFlowExchange<D>::locate(std::size_t grain, const Foam::point& x
     return cell;
 }
 
-template <int D> void GrainFlowExchange<D>::locateAll(const dem::Particles<D>& p)
+template <int D>
+void GrainFlowExchange<D>::locateAll(const dem::Particles<D>& p, std::size_t owned)
 {
-    cell_.resize(p.size(), -1);
-    for (std::size_t i = 0; i < p.size(); ++i)
+    cell_.resize(owned, -1);
+    for (std::size_t i = 0; i < owned; ++i)
     {
         locate(i, meshPoint(p.position[i]));
     }
 }
 
 template <int D>
-void GrainFlowExchange<D>::interpolate(const dem::Particles<D>& p, std::vector<dem::Vec<D>>& u)
+void GrainFlowExchange<D>::interpolate(dem::Particles<D>& p, std::size_t owned)
 {
-    locateAll(p);
+    locateAll(p, owned);
     const Foam::volVectorField& U = flow_.U();
     const Foam::interpolationCellPoint<Foam::vector> cellPoint(U);
     const Foam::volVectorField& centres = flow_.mesh().C();
     const double y0 = flow_.bottom();
-    u.resize(p.size());
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t i = 0; i < owned; ++i)
     {
         const Foam::label cell = cell_[i];
         const double height = p.position[i][dem::verticalAxis] - y0;
@@ -117,21 +117,21 @@ void GrainFlowExchange<D>::interpolate(const dem::Particles<D>& p, std::vector<d
         }
         for (int a = 0; a < D; ++a)
         {
-            u[i][a] = v[a];
+            p.fluidVelocity[i][a] = v[a];
         }
     }
 }
 
 template <int D>
-MomentumBalance GrainFlowExchange<D>::deposit(const dem::Particles<D>& p,
-                                              const std::vector<dem::Vec<D>>& impulse,
+MomentumBalance GrainFlowExchange<D>::deposit(const dem::Particles<D>& p, std::size_t owned,
                                               double fluidDensity, double dt)
 {
-    cell_.resize(p.size(), -1);
+    cell_.resize(owned, -1);
+    const std::vector<dem::Vec<D>>& impulse = p.dragImpulse;
     Foam::vectorField& s = flow_.source().primitiveFieldRef();
     s = Foam::Zero;
     MomentumBalance b;
-    for (std::size_t i = 0; i < impulse.size() && i < p.size(); ++i)
+    for (std::size_t i = 0; i < owned; ++i)
     {
         if (impulse[i].squaredNorm() == 0.0)
         {

@@ -45,13 +45,14 @@ public:
     // in 3D) extent must match the mesh's.
     GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, double z0);
 
-    // Fills u with the fluid velocity at every grain's centre.
-    void interpolate(const dem::Particles<D>& p, std::vector<dem::Vec<D>>& u);
+    // Sets the fluid velocity at the centres of grains 0 .. owned-1 (p.fluidVelocity). In a
+    // parallel run these are this rank's grains, whose slab is this rank's part of the mesh.
+    void interpolate(dem::Particles<D>& p, std::size_t owned);
 
-    // Sets the flow's source to minus the impulses over dt [s] (two-way coupling) and returns
-    // the balance of the exchange.
-    MomentumBalance deposit(const dem::Particles<D>& p, const std::vector<dem::Vec<D>>& impulse,
-                            double fluidDensity, double dt);
+    // Sets the flow's source to minus the drag impulses of grains 0 .. owned-1 over dt [s]
+    // (p.dragImpulse; two-way coupling) and returns this rank's balance of the exchange.
+    MomentumBalance deposit(const dem::Particles<D>& p, std::size_t owned, double fluidDensity,
+                            double dt);
 
     // The explicit source's stiffness: the largest, over the cells, of dt sum_i K_i / (rho_f V_c)
     // with K_i = m_i f(Re_i) / T_i the drag coefficient [kg/s] of each grain given by dragRate
@@ -59,11 +60,10 @@ public:
     // velocity in a cell relaxes by this fraction per step under the grains' drag: explicit
     // Euler is monotone below 1 and unstable above 2.
     template <class DragRate>
-    double sourceStiffness(const dem::Particles<D>& p, DragRate&& dragRate, double fluidDensity,
-                           double dt) const
+    double sourceStiffness(DragRate&& dragRate, double fluidDensity, double dt) const
     {
         std::vector<double> rate(flow_.mesh().nCells(), 0.0);
-        for (std::size_t i = 0; i < p.size() && i < cell_.size(); ++i)
+        for (std::size_t i = 0; i < cell_.size(); ++i)
         {
             if (cell_[i] >= 0)
             {
@@ -79,7 +79,7 @@ public:
         return worst;
     }
 
-    // The cell of each grain after interpolate or deposit.
+    // The cell of each owned grain after interpolate or deposit (this rank's cells).
     const std::vector<Foam::label>& cells() const { return cell_; }
     // Cell searches that needed the octree (the cached cell and its neighbours missed).
     long treeSearches() const { return treeSearches_; }
@@ -96,7 +96,7 @@ private:
 
     Foam::point meshPoint(const dem::Vec<D>& x) const;
     Foam::label locate(std::size_t grain, const Foam::point& x);
-    void locateAll(const dem::Particles<D>& p);
+    void locateAll(const dem::Particles<D>& p, std::size_t owned);
 };
 
 } // namespace entrain

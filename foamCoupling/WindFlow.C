@@ -214,6 +214,8 @@ double WindFlow::bedShearStress() const
         force -= nuEff[face] * snGradU[face].x() * area[face];
         total += area[face];
     }
+    reduce(force, sumOp<scalar>()); // over the ranks of a parallel run
+    reduce(total, sumOp<scalar>());
     return total > 0 ? force / total : 0.0;
 }
 

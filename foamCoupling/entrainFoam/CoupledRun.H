@@ -87,6 +87,14 @@ inline void warnOfFvOptions(const Foam::Time& runTime)
 inline void requireMesh(const Foam::Time& runTime)
 {
     const std::string mesh = std::string(runTime.path()) + "/constant/polyMesh";
+    if (Foam::Pstream::parRun() && !Foam::isDir(runTime.path()))
+    {
+        throw dem::BedFileError(runTime.path(), "does not exist: a coupled run on " +
+                                                    std::to_string(Foam::Pstream::nProcs()) +
+                                                    " ranks needs the mesh decomposed for them "
+                                                    "(decomposePar; the case's Allrun does "
+                                                    "with NPROCS set)");
+    }
     if (!Foam::isFile(mesh + "/points") && !Foam::isFile(mesh + "/points.gz"))
     {
         throw dem::BedFileError(mesh, "has no mesh: the coupled modes solve the wind on the case's "
@@ -149,6 +157,37 @@ inline void runFluidOnly(const CaseSettings& s, Foam::Time& runTime)
          << ", wall time " << format(secondsSince(start), 3).c_str() << " s" << endl;
 }
 
+// A parallel coupled run exchanges each grain with the cells of its own rank: the mesh must be
+// decomposed in the DEM's slabs (decomposePar, method simple with n (N 1 1) on a mesh whose cells
+// along x divide by N).
+template <int D> void requireMatchingSlabs(const WindFlow& flow, const Ranks<D>& ranks)
+{
+#ifdef ENTRAIN_WITH_MPI
+    const dem::Decomposition<D>& parts = *ranks.decomposition();
+    const Foam::boundBox local(flow.mesh().points(), false);
+    const double x0 = flow.mesh().bounds().min().x();
+    const double tolerance = 1e-6 * (parts.slabEnd() - parts.slabBegin());
+    const double begin = local.min().x() - x0, end = local.max().x() - x0;
+    const bool matches = std::abs(begin - parts.slabBegin()) < tolerance &&
+                         std::abs(end - parts.slabEnd()) < tolerance;
+    if (ranks.any(!matches))
+    {
+        std::ostringstream msg;
+        msg << "does not split the mesh into the DEM's slabs along x: on rank " << parts.rank()
+            << " the mesh spans x = " << begin << " .. " << end << " m and the slab "
+            << parts.slabBegin() << " .. " << parts.slabEnd() << " m (on every rank that differs). "
+            << "Use method simple with n (" << ranks.count() << " 1 1) on a mesh whose cells along "
+            << "x divide by " << ranks.count() << ", then decomposePar again";
+        throw dem::BedFileError(std::string(flow.mesh().time().globalPath()) +
+                                    "/system/decomposeParDict",
+                                msg.str());
+    }
+#else
+    (void)flow;
+    (void)ranks;
+#endif
+}
+
 template <int D> class CoupledRun
 {
 public:
@@ -179,13 +218,17 @@ private:
     void writeFoamFile() const;
     // VTK files and restart state when due (or forced), with the flow's fields of that time
     // and restart/flow.dat naming them.
-    void writeState(dem::Simulation<D>& sim, const dem::WindDrag<D>& drag,
+    void writeState(dem::Simulation<D>& sim, Ranks<D>& ranks, const dem::WindDrag<D>& drag,
                     const dem::EntrainmentMonitor<D>& monitor, double zeroPlane,
                     double releaseTime, bool force)
     {
-        if (output_.maybeWrite(sim, drag, monitor, zeroPlane, force))
+        if (output_.maybeWrite(sim, ranks, drag, monitor, zeroPlane, force))
         {
             runTime_.writeNow();
+            if (!ranks.master())
+            {
+                return;
+            }
             std::ostringstream os;
             os << std::setprecision(17) << "entrainFoamFlow1 " << runTime_.value() << ' '
                << runTime_.timeIndex() << ' ' << releaseTime << ' ' << runTime_.timeName()
@@ -211,9 +254,10 @@ private:
             throw dem::BedFileError(path, "is missing or not a coupled run's restart file "
                                           "(a coupled run writes it with its VTK files)");
         }
-        if (!Foam::isDir(caseDir_ + "/" + name))
+        const std::string folder = std::string(runTime_.path()) + "/" + name; // (processor*/)
+        if (!Foam::isDir(folder))
         {
-            throw dem::BedFileError(caseDir_ + "/" + name,
+            throw dem::BedFileError(folder,
                                     "does not exist: the flow of the restart state is gone");
         }
         runTime_.setTime(value, index);
@@ -235,10 +279,9 @@ private:
         return kept;
     }
     void saveSpinUp(const WindFlow& flow, double shearRatio) const;
-    void checkExplicitReaction(dem::Simulation<D>& sim, dem::WindDrag<D>& drag,
-                               const dem::EntrainmentMonitor<D>& monitor,
-                               GrainFlowExchange<D>& exchange,
-                               std::vector<dem::Vec<D>>& fluidVelocity, double fluidStep) const;
+    void checkExplicitReaction(dem::Simulation<D>& sim, const Ranks<D>& ranks,
+                               dem::WindDrag<D>& drag, GrainFlowExchange<D>& exchange,
+                               double fluidStep) const;
     void loadSpinUp(WindFlow& flow) const;
 
 public:
@@ -252,8 +295,12 @@ public:
 // shorter: a threshold search's trials then share one long spin-up.
 template <int D> void CoupledRun<D>::saveSpinUp(const WindFlow& flow, double shearRatio) const
 {
+    flow.save("spinUp"); // (in a parallel run into each processor*/constant/spinUp/)
+    if (!Foam::Pstream::master())
+    {
+        return;
+    }
     Foam::mkDir(caseDir_ + "/constant/spinUp");
-    flow.save("spinUp");
     std::ostringstream os;
     os << std::setprecision(17)
        << "FoamFile\n{\n    version 2.0;\n    format ascii;\n    class dictionary;\n"
@@ -261,7 +308,8 @@ template <int D> void CoupledRun<D>::saveSpinUp(const WindFlow& flow, double she
        << "// The flow of spinUp/, written by entrainFoam at the release of a run.\n"
        << "uStar          " << s_.wind.uStar << ";\n"
        << "mode           " << name(s_.coupling.mode) << ";\n"
-       << "cells          " << flow.mesh().nCells() << ";\n"
+       << "cells          " << Foam::returnReduce(flow.mesh().nCells(), Foam::sumOp<Foam::label>())
+       << ";\n"
        << "spinUpTime     " << s_.coupling.spinUpTime << ";\n"
        << "bedShearRatio  " << shearRatio << ";\n";
     replaceFile(caseDir_ + "/constant/spinUp/spinUpProperties", os.str());
@@ -281,11 +329,12 @@ template <int D> void CoupledRun<D>::loadSpinUp(WindFlow& flow) const
     const double uStar0 = kept.get<Foam::scalar>("uStar");
     const Foam::word mode = kept.get<Foam::word>("mode");
     const Foam::label cells = kept.get<Foam::label>("cells");
-    if (mode != name(s_.coupling.mode) || cells != flow.mesh().nCells() || !(uStar0 > 0))
+    const Foam::label allCells = Foam::returnReduce(flow.mesh().nCells(), Foam::sumOp<Foam::label>());
+    if (mode != name(s_.coupling.mode) || cells != allCells || !(uStar0 > 0))
     {
         std::ostringstream msg;
         msg << "was spun up in mode " << mode << " on " << cells << " cells at u* = " << uStar0
-            << " m/s; this run is " << name(s_.coupling.mode) << " on " << flow.mesh().nCells()
+            << " m/s; this run is " << name(s_.coupling.mode) << " on " << allCells
             << " cells: spin up again with initialFlow logLaw";
         throw dem::BedFileError(path, msg.str());
     }
@@ -308,34 +357,31 @@ template <int D> void CoupledRun<D>::writeFoamFile() const
 // The explicit reaction's stability (docs/coupling.md): the drag coefficient of every grain that
 // feels the wind, at the slip of the held bed, summed per cell; warns above 1, stops above 2.
 template <int D>
-void CoupledRun<D>::checkExplicitReaction(dem::Simulation<D>& sim, dem::WindDrag<D>& drag,
-                                          const dem::EntrainmentMonitor<D>& monitor,
-                                          GrainFlowExchange<D>& exchange,
-                                          std::vector<dem::Vec<D>>& fluidVelocity,
+void CoupledRun<D>::checkExplicitReaction(dem::Simulation<D>& sim, const Ranks<D>& ranks,
+                                          dem::WindDrag<D>& drag, GrainFlowExchange<D>& exchange,
                                           double fluidStep) const
 {
     using Foam::endl;
     using Foam::Info;
     const dem::FluidProperties& fluid = drag.fluid();
-    exchange.interpolate(sim.particles(), fluidVelocity);
+    exchange.interpolate(sim.particles(), sim.ownedGrains());
     auto& force = sim.particles().force;
     const std::vector<dem::Vec<D>> kept(force.begin(), force.end());
-    drag.apply(sim, &monitor.entrained()); // exposure and relaxation times
+    drag.apply(sim); // exposure and relaxation times
     std::copy(kept.begin(), kept.end(), force.begin());
     const auto& p = sim.particles();
-    const double stiffness = exchange.sourceStiffness(
-        p,
+    const double stiffness = ranks.max(exchange.sourceStiffness(
         [&](std::size_t i)
         {
-            if (!drag.feelsWind(i, &monitor.entrained()))
+            if (!drag.feelsWind(p, i))
             {
                 return 0.0;
             }
-            const double slip = (fluidVelocity[i] - p.velocity[i]).norm();
+            const double slip = (p.fluidVelocity[i] - p.velocity[i]).norm();
             const double re = 2.0 * p.radius[i] * slip / fluid.kinematicViscosity;
-            return p.mass[i] * dem::drag::schillerNaumann(re) / drag.relaxationTime(i);
+            return p.mass[i] * dem::drag::schillerNaumann(re) / drag.relaxationTime(p, i);
         },
-        fluid.density, fluidStep);
+        fluid.density, fluidStep));
     Info << "Two-way source stiffness: the grains' drag relaxes the flow of their cells by "
          << format(stiffness, 3).c_str() << " per fluid step (explicit: monotone below 1, "
          << "unstable above 2)" << endl;
@@ -428,9 +474,8 @@ template <int D> void CoupledRun<D>::run()
              << "(flow time " << runTime_.timeName() << " s) with " << monitor.events().size()
              << " grains entrained so far" << endl;
     }
-    std::vector<dem::Vec<D>> fluidVelocity;
-    drag.setFluidVelocity(&fluidVelocity);
-    sim.addForceHook([&](dem::Simulation<D>& sm) { drag.apply(sm, &monitor.entrained()); });
+    drag.useFluidVelocity(true);
+    sim.addForceHook([&](dem::Simulation<D>& sm) { drag.apply(sm); });
 
     // The two time steps: N DEM sub-steps per fluid step.
     const double limit = sim.criticalTimeStep();
@@ -448,6 +493,16 @@ template <int D> void CoupledRun<D>::run()
     }
     sim.setTimeStep(demStep);
     const double fluidStep = runTime_.deltaTValue();
+    Ranks<D> ranks(sim);
+    if (ranks.parallel())
+    {
+        requireMatchingSlabs(flow, ranks);
+        sim.refreshNeighbours(); // the ghosts, before the first exposure
+        if (!ranks.master())
+        {
+            monitor.events().clear(); // a restart's past events are the master's to keep
+        }
+    }
     Info << "Wind: " << name(s_.coupling.mode) << " coupling with the flow of "
          << flow.mesh().nCells() << " cells, channel " << format(flow.height() / d, 4).c_str()
          << " d high, body force " << format(flow.bodyForce()).c_str() << " m/s^2 (u* = " << uStar
@@ -455,24 +510,34 @@ template <int D> void CoupledRun<D>::run()
          << " DEM steps of " << format(demStep).c_str() << " s (" << format(demStep / limit, 3).c_str()
          << " of the stable limit, stiffness scale " << s_.numerics.stiffnessScale << ")" << endl;
 
-    Foam::mkDir(caseDir_ + "/postProcessing/entrainment");
     const std::string momentumPath = caseDir_ + "/postProcessing/entrainment/momentum.csv";
     const std::string momentumKept = restart_ ? keptRows(momentumPath, runTime_.value()) : "";
-    Foam::OFstream momentumLog(momentumPath);
-    momentumLog << "flowTime,phase,grainImpulse,fluidMomentum,relativeError,bedShearRatio" << endl;
-    momentumLog << momentumKept.c_str();
+    std::ofstream momentumLog; // (the master's)
+    if (ranks.master())
+    {
+        Foam::mkDir(caseDir_ + "/postProcessing/entrainment");
+        momentumLog.open(momentumPath);
+        momentumLog << "flowTime,phase,grainImpulse,fluidMomentum,relativeError,bedShearRatio\n"
+                    << momentumKept << std::setprecision(6);
+    }
     auto exchangeMomentum = [&](const char* phase, double dt)
     {
         if (!twoWay)
         {
             return;
         }
-        const MomentumBalance b = exchangeClock_.time(
-            [&] { return exchange.deposit(sim.particles(), drag.impulses(), fluid.density, dt); });
+        MomentumBalance b = exchangeClock_.time(
+            [&] { return exchange.deposit(sim.particles(), sim.ownedGrains(), fluid.density, dt); });
+        b.grains = ranks.sum(b.grains);
+        b.fluid = ranks.sum(b.fluid);
+        b.magnitude = ranks.sum(b.magnitude);
         worstImbalance_ = std::max(worstImbalance_, b.relativeError());
-        momentumLog << runTime_.value() << ',' << phase << ',' << b.grains << ',' << b.fluid << ','
-                    << b.relativeError() << ','
-                    << flow.bedShearStress() / (uStar * uStar) << endl;
+        const double shear = flow.bedShearStress(); // (collective)
+        if (ranks.master())
+        {
+            momentumLog << runTime_.value() << ',' << phase << ',' << b.grains << ',' << b.fluid
+                        << ',' << b.relativeError() << ',' << shear / (uStar * uStar) << std::endl;
+        }
     };
 
     // Spin-up: the grains are held; in twoWay their drag acts on the flow already.
@@ -484,18 +549,18 @@ template <int D> void CoupledRun<D>::run()
         ++runTime_;
         if (twoWay) // (in oneWay the held grains need no wind)
         {
-            exchangeClock_.time([&] { exchange.interpolate(sim.particles(), fluidVelocity); });
+            exchangeClock_.time([&] { exchange.interpolate(sim.particles(), sim.ownedGrains()); });
             // The held grains' drag, without disturbing the forces the next DEM step starts from.
             auto& force = sim.particles().force;
             const std::vector<dem::Vec<D>> kept(force.begin(), force.end());
-            drag.clearImpulses();
-            drag.apply(sim, &monitor.entrained());
+            drag.clearImpulses(sim.particles());
+            drag.apply(sim);
             std::copy(kept.begin(), kept.end(), force.begin());
             exchangeMomentum("spinUp", demStep); // impulses of one DEM step: the force itself
         }
         fluidClock_.time([&] { flow.solve(); });
         runTime_.write();
-        if (Clock::now() - lastReport > std::chrono::seconds(10) || k + 1 == spinUpSteps)
+        if (ranks.any(Clock::now() - lastReport > std::chrono::seconds(10)) || k + 1 == spinUpSteps)
         {
             lastReport = Clock::now();
             Info << "Spin-up: t = " << runTime_.timeName() << " s of "
@@ -528,28 +593,29 @@ template <int D> void CoupledRun<D>::run()
 
     if (twoWay && !restart_) // (at the release; a restart must not disturb the exposure)
     {
-        checkExplicitReaction(sim, drag, monitor, exchange, fluidVelocity, fluidStep);
+        checkExplicitReaction(sim, ranks, drag, exchange, fluidStep);
     }
     const long fluidSteps = static_cast<long>(std::ceil(window_ / fluidStep - 1e-9));
     const long firstStep = std::lround(sim.time() / fluidStep);
     bool stoppedEarly = false;
     if (!restart_)
     {
-        writeState(sim, drag, monitor, bed.zeroPlane, releaseTime, true);
+        writeState(sim, ranks, drag, monitor, bed.zeroPlane, releaseTime, true);
     }
     for (long k = firstStep; k < fluidSteps && !stoppedEarly; ++k)
     {
         ++runTime_;
-        exchangeClock_.time([&] { exchange.interpolate(sim.particles(), fluidVelocity); });
-        drag.clearImpulses();
+        exchangeClock_.time([&] { exchange.interpolate(sim.particles(), sim.ownedGrains()); });
+        drag.clearImpulses(sim.particles());
         demClock_.time(
             [&]
             {
                 for (int sub = 0; sub < interval; ++sub)
                 {
                     sim.step();
-                    if (monitor.check(sim) > 0 && stopAfter_ > 0 &&
-                        static_cast<long>(monitor.events().size()) >= stopAfter_)
+                    const bool found = monitor.check(sim) > 0;
+                    if (stopAfter_ > 0 && ranks.any(found) &&
+                        static_cast<long>(ranks.sum(monitor.events().size())) >= stopAfter_)
                     {
                         stoppedEarly = k + 1 < fluidSteps || sub + 1 < interval;
                         break;
@@ -561,20 +627,23 @@ template <int D> void CoupledRun<D>::run()
         runTime_.write();
         // At the end of a fluid step the grains and the flow belong to one instant: the state
         // to restart from.
-        writeState(sim, drag, monitor, bed.zeroPlane, releaseTime, false);
-        if (Clock::now() - lastReport > std::chrono::seconds(10))
+        writeState(sim, ranks, drag, monitor, bed.zeroPlane, releaseTime, false);
+        if (ranks.any(Clock::now() - lastReport > std::chrono::seconds(10)))
         {
             lastReport = Clock::now();
             const double done = sim.time() / window_;
             const double wall = secondsSince(start);
+            const double shear = flow.bedShearStress();
+            const std::size_t entrained = ranks.sum(monitor.events().size());
+            const std::size_t broken = ranks.bondsBroken();
             Info << "t = " << format(sim.time()).c_str() << " s after release ("
                  << format(100 * done, 3).c_str() << " %), bed shear stress / u*^2 = "
-                 << format(flow.bedShearStress() / (uStar * uStar), 4).c_str() << ", entrained "
-                 << monitor.events().size() << ", bonds broken " << sim.bondsBroken()
-                 << "; wall " << format(wall, 3).c_str() << " s" << endl;
+                 << format(shear / (uStar * uStar), 4).c_str() << ", entrained " << entrained
+                 << ", bonds broken " << broken << "; wall " << format(wall, 3).c_str() << " s"
+                 << endl;
         }
     }
-    writeState(sim, drag, monitor, bed.zeroPlane, releaseTime, true);
+    writeState(sim, ranks, drag, monitor, bed.zeroPlane, releaseTime, true);
 
     RunFigures f = runFigures(sim, bed, s_, uStar, secondsSince(start), stoppedEarly);
     f.coupling = name(s_.coupling.mode);
@@ -586,16 +655,30 @@ template <int D> void CoupledRun<D>::run()
     f.wallTimeDem = demClock_.seconds();
     f.wallTimeFluid = fluidClock_.seconds();
     f.wallTimeExchange = exchangeClock_.seconds();
+    f.bondsBroken = ranks.bondsBroken();
+    f.wallTime = ranks.max(f.wallTime);
+    f.wallTimeDem = ranks.max(f.wallTimeDem);
+    f.wallTimeFluid = ranks.max(f.wallTimeFluid);
+    f.wallTimeExchange = ranks.max(f.wallTimeExchange);
+    const std::vector<dem::TakeoffEvent<D>> events = ranks.allEvents(monitor.events());
     const std::string out = caseDir_ + "/postProcessing/entrainment";
-    writeTakeoffCsv<D>(out + "/takeoff.csv", monitor.events());
-    writeRunSummary<D>(out + "/summary.json", monitor.events(), f);
-    Info << "Entrained " << monitor.events().size() << " grains in " << format(sim.time()).c_str()
-         << " s after release";
-    if (!monitor.events().empty())
+    if (ranks.master())
     {
-        Info << ", response time " << format(monitor.events().front().time).c_str() << " s";
+        writeTakeoffCsv<D>(out + "/takeoff.csv", events);
+        writeRunSummary<D>(out + "/summary.json", events, f);
     }
-    Info << ", bonds broken " << sim.bondsBroken() << endl
+    const std::string load = ranks.loadReport(f.wallTime);
+    if (!load.empty())
+    {
+        Info << "Load per rank:" << Foam::nl << load.c_str();
+    }
+    Info << "Entrained " << events.size() << " grains in " << format(sim.time()).c_str()
+         << " s after release";
+    if (!events.empty())
+    {
+        Info << ", response time " << format(events.front().time).c_str() << " s";
+    }
+    Info << ", bonds broken " << f.bondsBroken << endl
          << "Wall time " << format(f.wallTime, 3).c_str() << " s: DEM "
          << format(f.wallTimeDem, 3).c_str() << " s, fluid " << format(f.wallTimeFluid, 3).c_str()
          << " s, exchange " << format(f.wallTimeExchange, 3).c_str() << " s";

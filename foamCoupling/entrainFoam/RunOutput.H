@@ -4,6 +4,7 @@
 #include "BedSetup.H"
 #include "Entrainment.H"
 #include "EntrainmentOutput.H"
+#include "Ranks.H"
 #include "ReplaceFile.H"
 #include "TextOutput.H"
 #include "VtkWriter.H"
@@ -63,7 +64,7 @@ public:
         : vtkFolder_(caseDir + "/VTK"), restartFolder_(caseDir + "/restart"), interval_(interval),
           settings_(s), grains_(vtkFolder_ + "/particles.pvd"), bonds_(vtkFolder_ + "/bonds.pvd")
     {
-        if (interval_ > 0.0)
+        if (interval_ > 0.0 && Foam::Pstream::master())
         {
             Foam::mkDir(vtkFolder_);
             Foam::mkDir(restartFolder_);
@@ -77,9 +78,10 @@ public:
     void setTimeOffset(double offset) { offset_ = offset; }
 
     // Writes when the time has reached the next write time, or when forced (the start and the
-    // end of the run) unless this time is written already.
+    // end of the run) unless this time is written already. Collective: in a parallel run the
+    // whole system is gathered on the master, which writes the files.
     // Returns whether it wrote.
-    bool maybeWrite(dem::Simulation<D>& sim, const dem::WindDrag<D>& drag,
+    bool maybeWrite(dem::Simulation<D>& sim, Ranks<D>& ranks, const dem::WindDrag<D>& drag,
                     const dem::EntrainmentMonitor<D>& monitor, double zeroPlane, bool force = false)
     {
         const bool due = sim.time() >= next_ - 1e-12;
@@ -90,20 +92,28 @@ public:
         }
         lastTime_ = sim.time();
         const std::string k = std::to_string(count_++);
-        dem::writeGrainsVtp(vtkFolder_ + "/particles_" + k + ".vtp", sim, drag.exposedFraction(),
-                            monitor.entrained());
-        dem::writeBondsVtp(vtkFolder_ + "/bonds_" + k + ".vtp", sim);
-        grains_.add(sim.time() + offset_, "particles_" + k + ".vtp");
-        bonds_.add(sim.time() + offset_, "bonds_" + k + ".vtp");
         while (next_ <= sim.time() + 1e-12)
         {
             next_ += interval_;
         }
-        writeRestart(sim, drag, monitor, zeroPlane);
+        // A list rebuilt here is rebuilt the same way when the state is read back, so that
+        // the continued run repeats this one exactly (dem::Simulation::restoreState).
+        sim.refreshNeighbours();
+        const dem::Simulation<D>& whole = ranks.whole();
+        const std::vector<dem::TakeoffEvent<D>> events = ranks.allEvents(monitor.events());
+        if (ranks.master())
+        {
+            dem::writeGrainsVtp(vtkFolder_ + "/particles_" + k + ".vtp", whole, owners(whole, ranks));
+            dem::writeBondsVtp(vtkFolder_ + "/bonds_" + k + ".vtp", whole);
+            grains_.add(sim.time() + offset_, "particles_" + k + ".vtp");
+            bonds_.add(sim.time() + offset_, "bonds_" + k + ".vtp");
+            writeRestart(whole, drag, events, monitor.surfaceHeight(), zeroPlane);
+        }
         return true;
     }
 
     // Reads the restart state into sim, drag and monitor; returns the zero plane.
+    // Call before the run is decomposed (sim holds the whole system, in the file's order).
     double restore(dem::Simulation<D>& sim, dem::WindDrag<D>& drag,
                    dem::EntrainmentMonitor<D>& monitor, double& surface)
     {
@@ -128,8 +138,11 @@ public:
             double t;
             std::string g, b;
             in >> t >> g >> b;
-            grains_.add(t, g);
-            bonds_.add(t, b);
+            if (Foam::Pstream::master()) // (each add rewrites the .pvd)
+            {
+                grains_.add(t, g);
+                bonds_.add(t, b);
+            }
         }
         if (!in)
         {
@@ -137,7 +150,7 @@ public:
         }
         count_ = series;
         lastTime_ = sim.time();
-        drag.restoreExposure(fraction, lastUpdate);
+        drag.restoreExposure(sim.particles(), fraction, lastUpdate);
         monitor = dem::EntrainmentMonitor<D>(surface);
         monitor.restore(sim, readTakeoffCsv<D>(restartFolder_ + "/events.csv"));
         return zeroPlane;
@@ -156,19 +169,30 @@ private:
     long count_ = 0;
     dem::PvdSeries grains_, bonds_;
 
-    void writeRestart(dem::Simulation<D>& sim, const dem::WindDrag<D>& drag,
-                      const dem::EntrainmentMonitor<D>& monitor, double zeroPlane)
+    // The rank that owns each grain of the whole system (its slab), for the VTK files.
+    static std::vector<int> owners(const dem::Simulation<D>& whole, const Ranks<D>& ranks)
     {
-        // A list rebuilt here is rebuilt the same way when the state is read back, so that
-        // the continued run repeats this one exactly (dem::Simulation::restoreState).
-        sim.refreshNeighbours();
-        dem::writeBed(statePath(), sim, bedFileInfo(settings_));
-        writeTakeoffCsv<D>(restartFolder_ + "/events.csv", monitor.events());
+        const auto& p = whole.particles();
+        std::vector<int> rank(p.size(), 0);
+        const double slab = whole.box().length[0] / ranks.count();
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            rank[i] = std::clamp(static_cast<int>(p.position[i][0] / slab), 0, ranks.count() - 1);
+        }
+        return rank;
+    }
+
+    void writeRestart(const dem::Simulation<D>& whole, const dem::WindDrag<D>& drag,
+                      const std::vector<dem::TakeoffEvent<D>>& events, double surface,
+                      double zeroPlane)
+    {
+        dem::writeBed(statePath(), whole, bedFileInfo(settings_));
+        writeTakeoffCsv<D>(restartFolder_ + "/events.csv", events);
         std::ostringstream os;
-        os << std::setprecision(17) << "entrainFoamRestart1 " << monitor.surfaceHeight() << ' '
-           << zeroPlane << ' ' << drag.lastUpdate() << ' ' << next_ << ' '
-           << drag.exposedFraction().size() << '\n';
-        for (double f : drag.exposedFraction())
+        const auto& exposure = whole.particles().exposure;
+        os << std::setprecision(17) << "entrainFoamRestart1 " << surface << ' ' << zeroPlane << ' '
+           << drag.lastUpdate() << ' ' << next_ << ' ' << exposure.size() << '\n';
+        for (double f : exposure)
         {
             os << f << '\n';
         }

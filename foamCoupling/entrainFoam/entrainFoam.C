@@ -44,6 +44,7 @@ namespace
 {
 
 using entrain::Clock;
+using entrain::Ranks;
 using entrain::format;
 using entrain::secondsSince;
 
@@ -53,6 +54,7 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
 {
     using Foam::endl;
     using Foam::Info;
+    using Foam::nl;
     const std::string bedPath = caseDir + "/constant/bed.dat";
     if (!Foam::isFile(bedPath))
     {
@@ -92,9 +94,9 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
         Info << "Restarting at t = " << format(sim.time()).c_str() << " s (step " << sim.steps()
              << ") with " << monitor.events().size() << " grains entrained so far" << endl;
     }
-    sim.addForceHook([&](dem::Simulation<D>& sm) { drag.apply(sm, &monitor.entrained()); });
+    sim.addForceHook([&](dem::Simulation<D>& sm) { drag.apply(sm); });
 
-    const double limit = sim.criticalTimeStep();
+    const double limit = sim.criticalTimeStep(); // of all grains, before they are decomposed
     sim.setTimeStep(s.numerics.timeStepFactor * limit);
     if (!restart)
     {
@@ -104,6 +106,17 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
          << " m; DEM step " << format(sim.timeStep()).c_str() << " s (" << s.numerics.timeStepFactor
          << " of the stable limit " << format(limit).c_str() << " s, stiffness scale "
          << s.numerics.stiffnessScale << "); window " << endTime << " s" << endl;
+    Ranks<D> ranks(sim);
+    if (ranks.parallel())
+    {
+        Info << "Parallel: " << ranks.count() << " ranks, slabs of "
+             << format(sim.box().length[0] / ranks.count() / s.particles.diameter, 4).c_str()
+             << " d along x" << endl;
+        if (!ranks.master())
+        {
+            monitor.events().clear(); // a restart's past events are the master's to keep
+        }
+    }
 
     const Clock::time_point start = Clock::now();
     Clock::time_point lastReport = start;
@@ -114,43 +127,57 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
     {
         if (step == 0)
         {
-            output.maybeWrite(sim, drag, monitor, bed.zeroPlane, true); // as the wind starts
+            output.maybeWrite(sim, ranks, drag, monitor, bed.zeroPlane, true); // as the wind starts
         }
         sim.step();
-        output.maybeWrite(sim, drag, monitor, bed.zeroPlane);
-        if (monitor.check(sim) > 0 && stopAfter > 0 &&
-            static_cast<long>(monitor.events().size()) >= stopAfter)
+        output.maybeWrite(sim, ranks, drag, monitor, bed.zeroPlane);
+        const bool found = monitor.check(sim) > 0;
+        if (stopAfter > 0 && ranks.any(found) &&
+            static_cast<long>(ranks.sum(monitor.events().size())) >= stopAfter)
         {
             stoppedEarly = step + 1 < totalSteps;
             break;
         }
-        if ((step & 1023) == 0 && Clock::now() - lastReport > std::chrono::seconds(10))
+        if ((step & 1023) == 0 &&
+            ranks.any(Clock::now() - lastReport > std::chrono::seconds(10)))
         {
             lastReport = Clock::now();
             const double wall = secondsSince(start);
             const double done = sim.time() / endTime;
+            const std::size_t airborne = ranks.sum(monitor.airborne(sim));
+            const std::size_t entrained = ranks.sum(monitor.events().size());
+            const std::size_t broken = ranks.bondsBroken();
             Info << "t = " << format(sim.time()).c_str() << " s (" << format(100 * done, 3).c_str()
                  << " %), ETA " << format(wall / done * (1 - done), 3).c_str() << " s, airborne "
-                 << monitor.airborne(sim) << ", entrained " << monitor.events().size()
-                 << ", bonds broken " << sim.bondsBroken() << ", "
+                 << airborne << ", entrained " << entrained << ", bonds broken " << broken << ", "
                  << format((sim.steps() - firstStep) / wall, 3).c_str() << " steps/s" << endl;
         }
     }
 
-    output.maybeWrite(sim, drag, monitor, bed.zeroPlane, true);
-    const entrain::RunFigures f = entrain::runFigures(sim, bed, s, wind.uStar, secondsSince(start),
-                                                      stoppedEarly);
+    output.maybeWrite(sim, ranks, drag, monitor, bed.zeroPlane, true);
+    entrain::RunFigures f = entrain::runFigures(sim, bed, s, wind.uStar, secondsSince(start),
+                                                stoppedEarly);
+    f.bondsBroken = ranks.bondsBroken();
+    f.wallTime = ranks.max(f.wallTime);
+    const std::vector<dem::TakeoffEvent<D>> events = ranks.allEvents(monitor.events());
     const std::string out = caseDir + "/postProcessing/entrainment";
-    Foam::mkDir(out);
-    entrain::writeTakeoffCsv<D>(out + "/takeoff.csv", monitor.events());
-    entrain::writeRunSummary<D>(out + "/summary.json", monitor.events(), f);
-    Info << "Entrained " << monitor.events().size() << " grains in " << format(sim.time()).c_str()
-         << " s";
-    if (!monitor.events().empty())
+    if (ranks.master())
     {
-        Info << ", response time " << format(monitor.events().front().time).c_str() << " s";
+        Foam::mkDir(out);
+        entrain::writeTakeoffCsv<D>(out + "/takeoff.csv", events);
+        entrain::writeRunSummary<D>(out + "/summary.json", events, f);
     }
-    Info << ", bonds broken " << sim.bondsBroken() << "; wall time "
+    const std::string load = ranks.loadReport(secondsSince(start));
+    if (!load.empty())
+    {
+        Info << "Load per rank:" << nl << load.c_str();
+    }
+    Info << "Entrained " << events.size() << " grains in " << format(sim.time()).c_str() << " s";
+    if (!events.empty())
+    {
+        Info << ", response time " << format(events.front().time).c_str() << " s";
+    }
+    Info << ", bonds broken " << f.bondsBroken << "; wall time "
          << format(f.wallTime, 3).c_str() << " s ("
          << format((sim.steps() - firstStep) / f.wallTime, 3).c_str() << " steps/s, "
          << format((sim.steps() - firstStep) * double(bed.grains) / f.wallTime, 3).c_str()
@@ -166,7 +193,9 @@ int main(int argc, char* argv[])
 
     argList::addNote("Wind entrainment from a sand bed or soil crust (DEM; prescribed log-law "
                      "wind). Writes postProcessing/entrainment/{takeoff.csv,summary.json}");
-    argList::noParallel();
+    // -parallel: the DEM in slabs along x over the ranks (docs/parallel.md). The prescribed wind
+    // needs no decomposed case; the coupled modes check for one (decomposePar).
+    argList::noCheckProcessorDirectories();
     argList::noFunctionObjects();
     argList::addOption("stopAfter", "N", "stop at the N-th take-off (0: run to endTime)");
     argList::addBoolOption("noVTK", "write no VTK files for ParaView (and no restart state)");
@@ -213,7 +242,7 @@ int main(int argc, char* argv[])
             << "endTime in file " << runTime.controlDict().name().c_str()
             << " must be > 0 (the observation window in s), got " << endTime << exit(FatalIOError);
     }
-    const std::string caseDir = runTime.path();
+    const std::string caseDir = runTime.globalPath(); // the case, also in a parallel run
     // Grains and bonds are written for ParaView every writeInterval of simulated time [s].
     const double vtkInterval =
         args.found("noVTK") ? 0.0 : runTime.controlDict().getOrDefault<scalar>("writeInterval", 0);

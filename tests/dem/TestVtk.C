@@ -50,7 +50,9 @@ TEST(Vtk, GrainsBondsAndSeries)
     sim.bonds()[0].normalForce = -0.5 * 4.5e4 * bond::area(0.5 * radius);
 
     const std::string grains = tempPath("grains.vtp"), bonds = tempPath("bonds.vtp");
-    writeGrainsVtp(grains, sim, {1.0, 0.0, 0.5}, {false, true, false});
+    sim.particles().exposure = {1.0, 0.0, 0.5};
+    sim.particles().entrained = {0, 1, 0};
+    writeGrainsVtp(grains, sim);
     writeBondsVtp(bonds, sim);
     const std::string g = slurp(grains), b = slurp(bonds);
     EXPECT_NE(g.find("NumberOfPoints=\"3\""), std::string::npos);

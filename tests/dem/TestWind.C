@@ -54,7 +54,7 @@ TYPED_TEST(WindTest, StokesGrainRelaxesExponentiallyWithTp)
     const double u = 0.02; // [m/s] Re = d u / nu = 0.27 < 1
     auto sim = loneGrain<D>(u, wind);
     WindDrag<D> dragHook(wind, FluidProperties{}, 0.1 * diameter, 1, sim.box());
-    sim.addForceHook([&](Simulation<D>& s) { dragHook.apply(s, nullptr); });
+    sim.addForceHook([&](Simulation<D>& s) { dragHook.apply(s); });
     const double tp = drag::relaxationTime(density, diameter, FluidProperties{});
     sim.setTimeStep(std::min(0.5 * sim.criticalTimeStep(), tp / 20000));
     for (double t : {0.5 * tp, tp, 2 * tp})
@@ -74,7 +74,7 @@ TYPED_TEST(WindTest, SchillerNaumannGrainFollowsTheODE)
     const double u = 3.0; // [m/s] Re up to 40
     auto sim = loneGrain<D>(u, wind);
     WindDrag<D> dragHook(wind, FluidProperties{}, 0.1 * diameter, 1, sim.box());
-    sim.addForceHook([&](Simulation<D>& s) { dragHook.apply(s, nullptr); });
+    sim.addForceHook([&](Simulation<D>& s) { dragHook.apply(s); });
     const FluidProperties f;
     const double tp = drag::relaxationTime(density, diameter, f);
     sim.setTimeStep(std::min(0.5 * sim.criticalTimeStep(), tp / 20000));
@@ -123,7 +123,7 @@ TYPED_TEST(WindTest, OnlyExposedGrainsFeelTheWind)
     }
     const LogLawWind wind{0.5, 0.4, diameter / 30.0, 0.0};
     WindDrag<D> dragHook(wind, FluidProperties{}, 0.05 * diameter, 1, sim.box());
-    sim.addForceHook([&](Simulation<D>& sm) { dragHook.apply(sm, nullptr); });
+    sim.addForceHook([&](Simulation<D>& sm) { dragHook.apply(sm); });
     sim.setTimeStep(0.2 * sim.criticalTimeStep());
     sim.step();
     const auto& p = sim.particles();
@@ -131,8 +131,8 @@ TYPED_TEST(WindTest, OnlyExposedGrainsFeelTheWind)
     const double u = wind.velocity(3 * radius);
     const double expected = grainMass() * u / drag::relaxationTime(density, diameter, f) *
                             drag::schillerNaumann(diameter * u / f.kinematicViscosity);
-    EXPECT_EQ(dragHook.exposedFraction()[buried], 0.0);
-    EXPECT_EQ(dragHook.exposedFraction()[base], 0.0);
+    EXPECT_EQ(sim.particles().exposure[buried], 0.0);
+    EXPECT_EQ(sim.particles().exposure[base], 0.0);
     EXPECT_NEAR(p.force[top][0] / expected, 1.0, 1e-9); // full drag (grains do not touch)
     EXPECT_NEAR(p.force[buried][0], 0.0, 1e-12 * expected);
     EXPECT_NEAR(p.force[base][0], 0.0, 1e-12 * expected);

@@ -67,9 +67,8 @@ template <int D> int run(Foam::Time& runTime, bool twoWay)
     dem::LogLawWind still{0.0, 0.4, diameter / 30, 0.0};
     // A lone grain is always exposed: its exposure needs computing once.
     dem::WindDrag<D> drag(still, fluid, 0.1 * diameter, 100000000, box);
-    std::vector<dem::Vec<D>> u;
-    drag.setFluidVelocity(&u);
-    sim.addForceHook([&](dem::Simulation<D>& s) { drag.apply(s, nullptr); });
+    drag.useFluidVelocity(true);
+    sim.addForceHook([&](dem::Simulation<D>& s) { drag.apply(s); });
     entrain::GrainFlowExchange<D> exchange(flow, box, diameter / 30);
 
     const double g = 9.81;
@@ -83,23 +82,23 @@ template <int D> int run(Foam::Time& runTime, bool twoWay)
     for (long k = 0; k < steps; ++k)
     {
         ++runTime;
-        exchange.interpolate(sim.particles(), u);
-        drag.clearImpulses();
+        exchange.interpolate(sim.particles(), sim.ownedGrains());
+        drag.clearImpulses(sim.particles());
         sim.run(interval);
         if (twoWay)
         {
-            worst = std::max(worst, exchange.deposit(sim.particles(), drag.impulses(),
+            worst = std::max(worst, exchange.deposit(sim.particles(), sim.ownedGrains(),
                                                      fluid.density, fluidStep)
                                         .relativeError());
         }
         flow.solve();
     }
-    exchange.interpolate(sim.particles(), u);
+    exchange.interpolate(sim.particles(), sim.ownedGrains());
     const double v = -sim.particles().velocity[0][dem::verticalAxis];
-    const double slip = v + u[0][dem::verticalAxis];
+    const double slip = v + sim.particles().fluidVelocity[0][dem::verticalAxis];
     std::cout << "terminalVelocity " << D << "D " << (twoWay ? "twoWay" : "oneWay")
               << ": after " << 5 * tp << " s (5 T_p) the grain falls at " << v
-              << " m/s, the air at it moves at " << u[0][dem::verticalAxis] << " m/s, slip "
+              << " m/s, the air at it moves at " << sim.particles().fluidVelocity[0][dem::verticalAxis] << " m/s, slip "
               << slip << " m/s; Schiller-Naumann terminal velocity " << vt << " m/s (Re "
               << diameter * vt / fluid.kinematicViscosity << ")";
     if (twoWay)
@@ -121,7 +120,7 @@ template <int D> int run(Foam::Time& runTime, bool twoWay)
     if (twoWay)
     {
         check(worst < 1e-10, "momentum not exchanged to 1e-10");
-        check(std::abs(u[0][dem::verticalAxis]) > 1e-6 * vt, "the air did not feel the grain");
+        check(std::abs(sim.particles().fluidVelocity[0][dem::verticalAxis]) > 1e-6 * vt, "the air did not feel the grain");
     }
     return ok ? 0 : 1;
 }

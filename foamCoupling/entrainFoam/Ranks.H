@@ -1,0 +1,198 @@
+// The ranks of a run (docs/parallel.md). `entrainFoam -parallel` under mpirun decomposes the DEM
+// in slabs along x over OpenFOAM's ranks (dem::Decomposition, on a copy of MPI_COMM_WORLD so that
+// its messages never meet OpenFOAM's); this class holds the decomposition and gives the solver
+// the few collective operations it needs: sums and maxima over the ranks, the events of all
+// ranks and the whole system on the master for the files, and a per-rank load report. In a
+// serial run each of them is the identity and no MPI call is made.
+#pragma once
+
+#include "Entrainment.H"
+#include "Error.H"
+#include "Simulation.H"
+#ifdef ENTRAIN_WITH_MPI
+#include "Decomposition.H"
+#endif
+
+#include "Pstream.H"
+#include "PstreamReduceOps.H"
+
+#include <algorithm>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace entrain
+{
+
+template <int D> class Ranks
+{
+public:
+    // Keeps this rank's part of sim, which holds the whole system on every rank.
+    explicit Ranks(dem::Simulation<D>& sim) : sim_(sim)
+    {
+        if (!Foam::Pstream::parRun() || Foam::Pstream::nProcs() == 1)
+        {
+            return;
+        }
+#ifdef ENTRAIN_WITH_MPI
+        MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
+        parts_ = std::make_unique<dem::Decomposition<D>>(sim, comm_);
+#else
+        throw dem::InputError("parallel", "this entrainFoam was built without MPI "
+                                          "(ENTRAIN_WITH_MPI=OFF): run it without -parallel");
+#endif
+    }
+    ~Ranks()
+    {
+#ifdef ENTRAIN_WITH_MPI
+        if (parts_)
+        {
+            parts_.reset();
+            MPI_Comm_free(&comm_);
+        }
+#endif
+    }
+    Ranks(const Ranks&) = delete;
+    Ranks& operator=(const Ranks&) = delete;
+
+    bool parallel() const { return static_cast<bool>(parts_); }
+    bool master() const { return Foam::Pstream::master(); }
+    int count() const { return Foam::Pstream::nProcs(); }
+
+    std::size_t sum(std::size_t local) const
+    {
+        Foam::label n = static_cast<Foam::label>(local);
+        Foam::reduce(n, Foam::sumOp<Foam::label>());
+        return static_cast<std::size_t>(n);
+    }
+    double sum(double local) const
+    {
+        Foam::reduce(local, Foam::sumOp<Foam::scalar>());
+        return local;
+    }
+    double max(double local) const
+    {
+        Foam::reduce(local, Foam::maxOp<Foam::scalar>());
+        return local;
+    }
+    bool any(bool local) const
+    {
+        Foam::reduce(local, Foam::orOp<bool>());
+        return local;
+    }
+    std::size_t grains() const { return sum(sim_.ownedGrains()); }
+    std::size_t bondsBroken() const { return sum(sim_.bondsBroken()); }
+
+    // The whole system, for writing files: in a parallel run gathered on the master (elsewhere
+    // empty, and nothing may be written there); in a serial run sim itself. Collective.
+    const dem::Simulation<D>& whole()
+    {
+#ifdef ENTRAIN_WITH_MPI
+        if (parts_)
+        {
+            gathered_.reset();
+            gathered_.emplace(parts_->gatherSimulation());
+            return *gathered_;
+        }
+#endif
+        return sim_;
+    }
+
+    // The events of all ranks on the master, by time and then grain id (the serial order).
+    std::vector<dem::TakeoffEvent<D>> allEvents(const std::vector<dem::TakeoffEvent<D>>& local) const
+    {
+        std::vector<dem::TakeoffEvent<D>> all;
+#ifdef ENTRAIN_WITH_MPI
+        if (parts_)
+        {
+            std::vector<double> out;
+            for (const auto& e : local)
+            {
+                out.push_back(e.time);
+                out.push_back(static_cast<double>(e.id));
+                out.push_back(static_cast<double>(e.group));
+                for (int a = 0; a < D; ++a)
+                {
+                    out.push_back(e.position[a]);
+                    out.push_back(e.velocity[a]);
+                }
+                out.push_back(e.speed);
+                out.push_back(e.angleDeg);
+            }
+            const std::vector<double> in = parts_->gather(out);
+            for (std::size_t k = 0; k < in.size();)
+            {
+                dem::TakeoffEvent<D> e;
+                e.time = in[k++];
+                e.id = static_cast<std::int64_t>(in[k++]);
+                e.group = static_cast<dem::Group>(static_cast<int>(in[k++]));
+                for (int a = 0; a < D; ++a)
+                {
+                    e.position[a] = in[k++];
+                    e.velocity[a] = in[k++];
+                }
+                e.speed = in[k++];
+                e.angleDeg = in[k++];
+                all.push_back(e);
+            }
+        }
+        else
+#endif
+        {
+            all = local;
+        }
+        std::stable_sort(all.begin(), all.end(),
+                         [](const auto& a, const auto& b)
+                         { return a.time < b.time || (a.time == b.time && a.id < b.id); });
+        return all;
+    }
+
+    // One line per rank on the master: its slab, grains, ghosts and time in messages.
+    std::string loadReport(double wallTime) const
+    {
+        std::string report;
+#ifdef ENTRAIN_WITH_MPI
+        if (parts_)
+        {
+            const dem::Traffic& t = parts_->traffic();
+            const std::vector<double> mine{double(Foam::Pstream::myProcNo()), parts_->slabBegin(),
+                                           parts_->slabEnd(), double(sim_.ownedGrains()),
+                                           double(parts_->ghosts()), t.waitSeconds,
+                                           t.redistributeSeconds, double(t.migrated),
+                                           double(t.bytes), wallTime};
+            const std::vector<double> all = parts_->gather(mine);
+            for (std::size_t k = 0; k + mine.size() <= all.size(); k += mine.size())
+            {
+                char line[320];
+                std::snprintf(line, sizeof line,
+                              "  rank %d: x %.4g..%.4g m, %ld grains, %ld ghosts, %.3g s in "
+                              "messages (%.0f %% of %.3g s), %.3g s redistributing, %ld migrated, "
+                              "%.3g MB sent\n",
+                              int(all[k]), all[k + 1], all[k + 2], long(all[k + 3]),
+                              long(all[k + 4]), all[k + 5],
+                              all[k + 9] > 0 ? 100 * all[k + 5] / all[k + 9] : 0.0, all[k + 9],
+                              all[k + 6], long(all[k + 7]), all[k + 8] / 1e6);
+                report += line;
+            }
+        }
+#else
+        (void)wallTime;
+#endif
+        return report;
+    }
+
+#ifdef ENTRAIN_WITH_MPI
+    const dem::Decomposition<D>* decomposition() const { return parts_.get(); }
+#endif
+
+private:
+    dem::Simulation<D>& sim_;
+#ifdef ENTRAIN_WITH_MPI
+    MPI_Comm comm_ = MPI_COMM_NULL;
+    std::unique_ptr<dem::Decomposition<D>> parts_;
+#endif
+    std::optional<dem::Simulation<D>> gathered_;
+};
+
+} // namespace entrain
