@@ -158,34 +158,33 @@ inline void runFluidOnly(const CaseSettings& s, Foam::Time& runTime)
 }
 
 // A parallel coupled run exchanges each grain with the cells of its own rank: the mesh must be
-// decomposed in the DEM's slabs (decomposePar, method simple with n (N 1 1) on a mesh whose cells
-// along x divide by N).
-template <int D> void requireMatchingSlabs(const WindFlow& flow, const Ranks<D>& ranks)
+// decomposed in the DEM's slabs (dem::Decomposition: Lx / ranks each, along x), which decomposePar
+// gives with method simple and n (N 1 1) on a mesh whose cells along x divide by N.
+inline void requireMatchingSlabs(const WindFlow& flow, double length)
 {
-#ifdef ENTRAIN_WITH_MPI
-    const dem::Decomposition<D>& parts = *ranks.decomposition();
+    if (!Foam::Pstream::parRun())
+    {
+        return;
+    }
+    const int rank = Foam::Pstream::myProcNo(), ranks = Foam::Pstream::nProcs();
     const Foam::boundBox local(flow.mesh().points(), false);
     const double x0 = flow.mesh().bounds().min().x();
-    const double tolerance = 1e-6 * (parts.slabEnd() - parts.slabBegin());
+    const double slab = length / ranks, tolerance = 1e-6 * slab;
     const double begin = local.min().x() - x0, end = local.max().x() - x0;
-    const bool matches = std::abs(begin - parts.slabBegin()) < tolerance &&
-                         std::abs(end - parts.slabEnd()) < tolerance;
-    if (ranks.any(!matches))
+    const bool matches = flow.mesh().nCells() > 0 && std::abs(begin - rank * slab) < tolerance &&
+                         std::abs(end - (rank + 1) * slab) < tolerance;
+    if (!Foam::returnReduce(matches, Foam::andOp<bool>()))
     {
         std::ostringstream msg;
-        msg << "does not split the mesh into the DEM's slabs along x: on rank " << parts.rank()
+        msg << "does not split the mesh into the DEM's slabs along x: on rank " << rank
             << " the mesh spans x = " << begin << " .. " << end << " m and the slab "
-            << parts.slabBegin() << " .. " << parts.slabEnd() << " m (on every rank that differs). "
-            << "Use method simple with n (" << ranks.count() << " 1 1) on a mesh whose cells along "
-            << "x divide by " << ranks.count() << ", then decomposePar again";
+            << rank * slab << " .. " << (rank + 1) * slab << " m (on every rank that differs). "
+            << "Use method simple with n (" << ranks << " 1 1) on a mesh whose cells along x "
+            << "divide by " << ranks << ", then decomposePar -force";
         throw dem::BedFileError(std::string(flow.mesh().time().globalPath()) +
                                     "/system/decomposeParDict",
                                 msg.str());
     }
-#else
-    (void)flow;
-    (void)ranks;
-#endif
 }
 
 template <int D> class CoupledRun
@@ -296,6 +295,7 @@ public:
 template <int D> void CoupledRun<D>::saveSpinUp(const WindFlow& flow, double shearRatio) const
 {
     flow.save("spinUp"); // (in a parallel run into each processor*/constant/spinUp/)
+    const Foam::label cells = Foam::returnReduce(flow.mesh().nCells(), Foam::sumOp<Foam::label>());
     if (!Foam::Pstream::master())
     {
         return;
@@ -308,8 +308,7 @@ template <int D> void CoupledRun<D>::saveSpinUp(const WindFlow& flow, double she
        << "// The flow of spinUp/, written by entrainFoam at the release of a run.\n"
        << "uStar          " << s_.wind.uStar << ";\n"
        << "mode           " << name(s_.coupling.mode) << ";\n"
-       << "cells          " << Foam::returnReduce(flow.mesh().nCells(), Foam::sumOp<Foam::label>())
-       << ";\n"
+       << "cells          " << cells << ";\n"
        << "spinUpTime     " << s_.coupling.spinUpTime << ";\n"
        << "bedShearRatio  " << shearRatio << ";\n";
     replaceFile(caseDir_ + "/constant/spinUp/spinUpProperties", os.str());
@@ -347,8 +346,9 @@ template <int D> void CoupledRun<D>::loadSpinUp(WindFlow& flow) const
 template <int D> void CoupledRun<D>::writeFoamFile() const
 {
     // ParaView's OpenFOAM reader opens a case through an (empty) <case>.foam file.
-    const std::string name = caseDir_ + "/" + std::string(runTime_.caseName()) + ".foam";
-    if (!Foam::isFile(name))
+    const std::string name =
+        caseDir_ + "/" + std::string(runTime_.globalCaseName().name()) + ".foam";
+    if (Foam::Pstream::master() && !Foam::isFile(name))
     {
         replaceFile(name, "");
     }
@@ -436,6 +436,7 @@ template <int D> void CoupledRun<D>::run()
     requireMesh(runTime_);
     warnOfFvOptions(runTime_);
     WindFlow flow(runTime_);
+    requireMatchingSlabs(flow, sim.box().length[0]);
     const double d = s_.particles.diameter;
     // (A restart's bed has moved since; its zero plane is the start's, restored below.)
     if (!restart_ && std::abs(flow.bottom() - bed.zeroPlane) > 1e-3 * d)
@@ -496,7 +497,6 @@ template <int D> void CoupledRun<D>::run()
     Ranks<D> ranks(sim);
     if (ranks.parallel())
     {
-        requireMatchingSlabs(flow, ranks);
         sim.refreshNeighbours(); // the ghosts, before the first exposure
         if (!ranks.master())
         {

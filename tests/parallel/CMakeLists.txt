@@ -12,3 +12,12 @@ foreach(ranks 1 2 3)
     PROCESSORS ${ranks}
     ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
+
+# entrainFoam -parallel against the serial run: a 2D sand bed, a 2D crust, a 3D bed, each continued
+# from one restart state on 1, 2 and 3 ranks, and a coupled threshold search with 2-rank trials.
+foreach(_kind sand2D crust2D bed3D coupled)
+  add_test(NAME parallel.entrainFoam.${_kind}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testEntrainFoamParallel ${CMAKE_SOURCE_DIR} ${_kind})
+  set_tests_properties(parallel.entrainFoam.${_kind} PROPERTIES LABELS "case;parallel"
+    TIMEOUT 900 PROCESSORS 2)
+endforeach()
