@@ -181,17 +181,28 @@ std::vector<double> gatherToRoot(const std::vector<double>& local, MPI_Comm comm
 } // namespace
 
 template <int D>
-Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm) : sim_(sim), comm_(comm)
+Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlongZ)
+    : sim_(sim), comm_(comm)
 {
     MPI_Comm_rank(comm_, &rank_);
     MPI_Comm_size(comm_, &size_);
+    if (slabsAlongZ < 1 || (D == 2 && slabsAlongZ != 1) || size_ % slabsAlongZ != 0)
+    {
+        std::ostringstream msg;
+        msg << "must be a divisor of the " << size_ << " ranks (1 in 2D), got " << slabsAlongZ;
+        throw InputError("numerics/slabsAlongZ", msg.str());
+    }
     if (size_ == 1)
     {
         return; // the serial engine, untouched
     }
     auto& p = sim.particles_;
-    const double lx = sim.box_.length[0];
-    slabWidth_ = lx / size_;
+    slabs_[1] = slabsAlongZ;
+    slabs_[0] = size_ / slabsAlongZ;
+    width_[0] = sim.box_.length[0] / slabs_[0];
+    width_[1] = D == 3 ? sim.box_.length[spanwiseAxis] / slabs_[1] : 0.0;
+    cell_[0] = rank_ % slabs_[0];
+    cell_[1] = rank_ / slabs_[0];
 
     // Skin and cutoff from all grains, so that every rank rebuilds with the same ones.
     double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
@@ -207,19 +218,33 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm) : sim_(sim), 
         sim.skin_ = sim.settings_.skin > 0.0 ? sim.settings_.skin : 0.1 * 2.0 * smallest;
     }
     cutoff_ = 2.0 * largest + sim.skin_;
-    if (slabWidth_ < cutoff_)
+    if (width_[0] < cutoff_ || (slabs_[1] > 1 && width_[1] < cutoff_))
     {
         std::ostringstream msg;
-        msg << "the slab of each of the " << size_ << " ranks (Lx / ranks = " << slabWidth_
-            << " m) must be at least one neighbour cutoff (" << cutoff_
-            << " m = largest diameter plus skin); use fewer ranks";
+        msg << "the part of each of the " << size_ << " ranks (" << slabs_[0] << " slabs along x, "
+            << slabs_[1] << " along z: " << width_[0] << " m";
+        if (slabs_[1] > 1)
+        {
+            msg << " by " << width_[1] << " m";
+        }
+        msg << ") must be at least one neighbour cutoff (" << cutoff_
+            << " m = largest diameter plus skin) wide; use fewer ranks";
         throw InputError("domain", msg.str());
     }
-    const int left = (rank_ + size_ - 1) % size_, right = (rank_ + 1) % size_;
-    neighbours_.push_back(left);
-    if (right != left) // two ranks: the same neighbour on both sides
+    // The parts around this one (across the periodic sides), each once: two slabs have the same
+    // neighbour on both sides.
+    for (int dz = slabs_[1] > 1 ? -1 : 0; dz <= (slabs_[1] > 1 ? 1 : 0); ++dz)
     {
-        neighbours_.push_back(right);
+        for (int dx = -1; dx <= 1; ++dx)
+        {
+            const int q = (cell_[0] + dx + slabs_[0]) % slabs_[0] +
+                          slabs_[0] * ((cell_[1] + dz + slabs_[1]) % slabs_[1]);
+            if (q != rank_ && std::find(neighbours_.begin(), neighbours_.end(), q) ==
+                                  neighbours_.end())
+            {
+                neighbours_.push_back(q);
+            }
+        }
     }
     sendList_.resize(neighbours_.size());
     ghostBegin_.assign(neighbours_.size(), 0);
@@ -233,7 +258,7 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm) : sim_(sim), 
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         p.position[i] = sim.box_.wrap(p.position[i]);
-        remove[i] = ownerOf(p.position[i][0]) != rank_;
+        remove[i] = ownerOf(p.position[i]) != rank_;
         if (!remove[i])
         {
             owned.insert(p.id[i]);
@@ -274,17 +299,35 @@ template <int D> Decomposition<D>::~Decomposition()
     }
 }
 
-template <int D> int Decomposition<D>::ownerOf(double x) const
+template <int D> int Decomposition<D>::ownerOf(const VecD& x) const
 {
-    return std::clamp(static_cast<int>(x / slabWidth_), 0, size_ - 1);
+    if (size_ == 1)
+    {
+        return 0;
+    }
+    const int ix = std::clamp(static_cast<int>(x[0] / width_[0]), 0, slabs_[0] - 1);
+    const int iz =
+        slabs_[1] > 1 ? std::clamp(static_cast<int>(x[spanwiseAxis] / width_[1]), 0, slabs_[1] - 1)
+                      : 0;
+    return ix + slabs_[0] * iz;
 }
 
-template <int D> double Decomposition<D>::distanceToSlab(double x, int q) const
+template <int D> double Decomposition<D>::distanceToPart(const VecD& x, int q) const
 {
-    const double lx = sim_.box_.length[0];
-    double dx = x - (q + 0.5) * slabWidth_;
-    dx -= lx * std::round(dx / lx);
-    return std::max(0.0, std::abs(dx) - 0.5 * slabWidth_);
+    // Along each divided axis the distance to q's interval across the periodic side; the larger.
+    auto along = [&](double coordinate, int axis, int index, double width)
+    {
+        const double l = sim_.box_.length[axis];
+        double d = coordinate - (index + 0.5) * width;
+        d -= l * std::round(d / l);
+        return std::max(0.0, std::abs(d) - 0.5 * width);
+    };
+    double distance = along(x[0], 0, q % slabs_[0], width_[0]);
+    if (slabs_[1] > 1)
+    {
+        distance = std::max(distance, along(x[spanwiseAxis], spanwiseAxis, q / slabs_[0], width_[1]));
+    }
+    return distance;
 }
 
 template <int D> std::vector<ContactRecord<D>> Decomposition<D>::localContacts() const
@@ -356,7 +399,7 @@ template <int D> void Decomposition<D>::migrate()
     std::vector<bool> remove(p.size(), false);
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        const int q = ownerOf(p.position[i][0]);
+        const int q = ownerOf(p.position[i]);
         if (q == rank_)
         {
             continue;
@@ -366,8 +409,8 @@ template <int D> void Decomposition<D>::migrate()
         if (slot == static_cast<long>(slots))
         {
             std::ostringstream msg;
-            msg << "grain " << p.id[i] << " moved from the slab of rank " << rank_
-                << " past a whole slab (to rank " << q << ") between two rebuilds";
+            msg << "grain " << p.id[i] << " moved from the part of rank " << rank_
+                << " past a whole part (to rank " << q << ") between two rebuilds";
             throw NumericalError(msg.str());
         }
         leavers[slot].push_back(static_cast<int>(i));
@@ -462,7 +505,7 @@ template <int D> void Decomposition<D>::sendGhosts()
         Writer w{out[k]};
         for (std::size_t i = 0; i < owned; ++i)
         {
-            if (distanceToSlab(p.position[i][0], neighbours_[k]) < cutoff_)
+            if (distanceToPart(p.position[i], neighbours_[k]) < cutoff_)
             {
                 sendList_[k].push_back(static_cast<int>(i));
                 putGrain(w, p, i, p.position[i]);

@@ -1,6 +1,7 @@
-// Domain decomposition of the DEM over MPI ranks in slabs along x (docs/parallel.md): each rank
-// owns the grains whose x lies in its slab and holds ghost copies of the grains within one
-// neighbour cutoff of its slab from the neighbouring ranks. A pair (contact or bond) is computed
+// Domain decomposition of the DEM over MPI ranks in slabs along x, and in 3D optionally also along
+// z (a grid of slabsAlongZ rows of ranks / slabsAlongZ slabs; docs/parallel.md): each rank owns the
+// grains whose x (and z) lie in its part and holds ghost copies of the grains within one
+// neighbour cutoff of its part from the neighbouring ranks (up to 8 of them on a grid). A pair (contact or bond) is computed
 // once, by the rank that owns the grain of the lower id; the force on the ghost is sent back to
 // its owner. Grains that leave the slab move to the neighbour with their wall springs, the
 // springs of the pairs they compute and their bonds. Built only with ENTRAIN_WITH_MPI.
@@ -47,9 +48,10 @@ public:
     using VecD = Vec<D>;
 
     // Takes over sim, which holds the whole system identically on every rank (grains, bonds,
-    // springs), and keeps this rank's part. Throws InputError if a slab is narrower than one
-    // neighbour cutoff (largest diameter + skin).
-    Decomposition(Simulation<D>& sim, MPI_Comm comm);
+    // springs), and keeps this rank's part. Rank r has slab r % (ranks / slabsAlongZ) along x and
+    // r / (ranks / slabsAlongZ) along z. Throws InputError if a part is narrower than one
+    // neighbour cutoff (largest diameter + skin) or slabsAlongZ does not divide the ranks.
+    Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlongZ = 1);
     // Detaches; sim keeps this rank's grains (ghosts dropped, with bonds to them).
     ~Decomposition() override;
     Decomposition(const Decomposition&) = delete;
@@ -57,8 +59,17 @@ public:
 
     int rank() const { return rank_; }
     int ranks() const { return size_; }
-    double slabBegin() const { return rank_ * slabWidth_; } // [m]
-    double slabEnd() const { return (rank_ + 1) * slabWidth_; }
+    // [m] this rank's part: x from slabBegin to slabEnd, z (3D) from zBegin to zEnd.
+    double slabBegin() const { return cell_[0] * width_[0]; }
+    double slabEnd() const { return (cell_[0] + 1) * width_[0]; }
+    double zBegin() const { return slabs_[1] > 1 ? cell_[1] * width_[1] : 0.0; }
+    double zEnd() const
+    {
+        return slabs_[1] > 1 ? (cell_[1] + 1) * width_[1] : (D == 3 ? sim_.box_.length[D - 1] : 0.0);
+    }
+    int slabsAlongZ() const { return slabs_[1]; }
+    // The rank that owns a grain at x (inside the box).
+    int ownerOf(const VecD& x) const;
     double cutoff() const { return cutoff_; } // [m] largest diameter + skin
     std::size_t ghosts() const { return sim_.ghosts_; }
     const Traffic& traffic() const { return traffic_; }
@@ -94,7 +105,9 @@ private:
     Simulation<D>& sim_;
     MPI_Comm comm_;
     int rank_ = 0, size_ = 1;
-    double slabWidth_ = 0.0;      // [m] Lx / ranks
+    int slabs_[2] = {1, 1};       // parts along x and along z
+    int cell_[2] = {0, 0};        // this rank's place among them
+    double width_[2] = {0.0, 0.0}; // [m] Lx / slabs along x, Lz / slabs along z
     double cutoff_ = 0.0;         // [m]
     std::vector<int> neighbours_; // the ranks of the slabs on either side, once each
     // Per neighbour: the owned grains sent to it as ghosts, and where its ghosts sit here.
@@ -107,9 +120,9 @@ private:
     Traffic traffic_;
     double redistributeStart_ = 0.0;
 
-    int ownerOf(double x) const;
-    // Distance [m] along x from x to the slab of rank q, across the periodic boundary.
-    double distanceToSlab(double x, int q) const;
+    // Distance [m] from x to the part of rank q across the periodic sides (the larger of the
+    // distances along x and z).
+    double distanceToPart(const VecD& x, int q) const;
     void stash();
     void migrate();
     void sendGhosts();

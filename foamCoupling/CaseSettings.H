@@ -82,6 +82,7 @@ struct NumericsSettings
     double stiffnessScale = 1.0; // [-] kn and ks multiplied by this (a speed knob)
     double timeStepFactor = 0.2; // [-] DEM time step as a fraction of the stable limit
     double skin = 0.1;           // [d] Verlet skin, in smallest grain diameters
+    int slabsAlongZ = 1;         // parallel runs, 3D: the ranks' grid has this many rows along z
 };
 
 struct CaseSettings

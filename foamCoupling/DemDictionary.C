@@ -54,7 +54,7 @@ const Keys fluidKeys{"density", "kinematicViscosity"};
 const Keys windKeys{"uStar",          "kappa",     "roughness",
                     "zeroPlaneDepth", "dragModel", "exposureInterval"};
 const Keys couplingKeys{"mode", "interval", "spinUpTime", "initialFlow", "channelHeight"};
-const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin"};
+const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin", "slabsAlongZ"};
 const Keys topKeys{"dimension", "particles", "contact",  "crust",   "bed",
                    "fluid",     "wind",      "coupling", "numerics"};
 // Keys that OpenFOAM itself may leave in a dictionary read from a file.
@@ -572,6 +572,10 @@ NumericsSettings readNumericsSettings(const Foam::dictionary& numerics)
     n.stiffnessScale = s.number("stiffnessScale");
     n.timeStepFactor = s.number("timeStepFactor");
     n.skin = s.number("skin");
+    // Optional: a parallel run's parts along z (3D; docs/parallel.md).
+    n.slabsAlongZ = numerics.found("slabsAlongZ")
+                        ? static_cast<int>(s.integer("slabsAlongZ", 1, 1 << 20))
+                        : 1;
     s.check(
         [&]
         {

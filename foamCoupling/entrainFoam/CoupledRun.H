@@ -158,29 +158,44 @@ inline void runFluidOnly(const CaseSettings& s, Foam::Time& runTime)
 }
 
 // A parallel coupled run exchanges each grain with the cells of its own rank: the mesh must be
-// decomposed in the DEM's slabs (dem::Decomposition: Lx / ranks each, along x), which decomposePar
-// gives with method simple and n (N 1 1) on a mesh whose cells along x divide by N.
-inline void requireMatchingSlabs(const WindFlow& flow, double length)
+// decomposed in the DEM's parts (dem::Decomposition: N / slabsAlongZ slabs along x, slabsAlongZ
+// along z, rank r at (r % slabs along x, r / slabs along x)), which decomposePar gives with method
+// simple and n (N / slabsAlongZ 1 slabsAlongZ) on a mesh whose cells divide by those numbers.
+template <int D>
+void requireMatchingSlabs(const WindFlow& flow, const dem::Box<D>& box, int slabsAlongZ)
 {
     if (!Foam::Pstream::parRun())
     {
         return;
     }
     const int rank = Foam::Pstream::myProcNo(), ranks = Foam::Pstream::nProcs();
+    const int alongX = std::max(1, ranks / std::max(1, slabsAlongZ));
     const Foam::boundBox local(flow.mesh().points(), false);
-    const double x0 = flow.mesh().bounds().min().x();
-    const double slab = length / ranks, tolerance = 1e-6 * slab;
-    const double begin = local.min().x() - x0, end = local.max().x() - x0;
-    const bool matches = flow.mesh().nCells() > 0 && std::abs(begin - rank * slab) < tolerance &&
-                         std::abs(end - (rank + 1) * slab) < tolerance;
+    const Foam::point origin = flow.mesh().bounds().min();
+    // [m] the part's x and z ranges, the mesh's, and whether they agree
+    const double sx = box.length[0] / alongX;
+    const double x[2] = {(rank % alongX) * sx, (rank % alongX + 1) * sx};
+    const double mx[2] = {local.min().x() - origin.x(), local.max().x() - origin.x()};
+    bool matches = flow.mesh().nCells() > 0 && std::abs(mx[0] - x[0]) < 1e-6 * sx &&
+                   std::abs(mx[1] - x[1]) < 1e-6 * sx;
+    std::ostringstream where;
+    where << "on rank " << rank << " the mesh spans x = " << mx[0] << " .. " << mx[1]
+          << " m and the slab " << x[0] << " .. " << x[1] << " m";
+    if (D == 3 && slabsAlongZ > 1)
+    {
+        const double sz = box.length[dem::spanwiseAxis] / slabsAlongZ;
+        const double z[2] = {(rank / alongX) * sz, (rank / alongX + 1) * sz};
+        const double mz[2] = {local.min().z() - origin.z(), local.max().z() - origin.z()};
+        matches = matches && std::abs(mz[0] - z[0]) < 1e-6 * sz && std::abs(mz[1] - z[1]) < 1e-6 * sz;
+        where << ", z = " << mz[0] << " .. " << mz[1] << " m and " << z[0] << " .. " << z[1] << " m";
+    }
     if (!Foam::returnReduce(matches, Foam::andOp<bool>()))
     {
         std::ostringstream msg;
-        msg << "does not split the mesh into the DEM's slabs along x: on rank " << rank
-            << " the mesh spans x = " << begin << " .. " << end << " m and the slab "
-            << rank * slab << " .. " << (rank + 1) * slab << " m (on every rank that differs). "
-            << "Use method simple with n (" << ranks << " 1 1) on a mesh whose cells along x "
-            << "divide by " << ranks << ", then decomposePar -force";
+        msg << "does not split the mesh into the DEM's slabs: " << where.str()
+            << " (on every rank that differs). Use method simple with n (" << alongX << " 1 "
+            << std::max(1, slabsAlongZ) << ") on a mesh whose cells divide by those numbers, then "
+            << "decomposePar -force";
         throw dem::BedFileError(std::string(flow.mesh().time().globalPath()) +
                                     "/system/decomposeParDict",
                                 msg.str());
@@ -436,7 +451,7 @@ template <int D> void CoupledRun<D>::run()
     requireMesh(runTime_);
     warnOfFvOptions(runTime_);
     WindFlow flow(runTime_);
-    requireMatchingSlabs(flow, sim.box().length[0]);
+    requireMatchingSlabs<D>(flow, sim.box(), s_.numerics.slabsAlongZ);
     const double d = s_.particles.diameter;
     // (A restart's bed has moved since; its zero plane is the start's, restored below.)
     if (!restart_ && std::abs(flow.bottom() - bed.zeroPlane) > 1e-3 * d)
@@ -494,7 +509,7 @@ template <int D> void CoupledRun<D>::run()
     }
     sim.setTimeStep(demStep);
     const double fluidStep = runTime_.deltaTValue();
-    Ranks<D> ranks(sim);
+    Ranks<D> ranks(sim, s_.numerics.slabsAlongZ);
     if (ranks.parallel())
     {
         sim.refreshNeighbours(); // the ghosts, before the first exposure

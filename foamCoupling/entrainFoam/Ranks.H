@@ -28,8 +28,9 @@ namespace entrain
 template <int D> class Ranks
 {
 public:
-    // Keeps this rank's part of sim, which holds the whole system on every rank.
-    explicit Ranks(dem::Simulation<D>& sim) : sim_(sim)
+    // Keeps this rank's part of sim, which holds the whole system on every rank; slabsAlongZ
+    // (numerics/slabsAlongZ, 3D) divides the ranks into a grid of slabs along x and z.
+    explicit Ranks(dem::Simulation<D>& sim, int slabsAlongZ = 1) : sim_(sim)
     {
         if (!Foam::Pstream::parRun() || Foam::Pstream::nProcs() == 1)
         {
@@ -37,8 +38,9 @@ public:
         }
 #ifdef ENTRAIN_WITH_MPI
         MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
-        parts_ = std::make_unique<dem::Decomposition<D>>(sim, comm_);
+        parts_ = std::make_unique<dem::Decomposition<D>>(sim, comm_, slabsAlongZ);
 #else
+        (void)slabsAlongZ;
         throw dem::InputError("parallel", "this entrainFoam was built without MPI "
                                           "(ENTRAIN_WITH_MPI=OFF): run it without -parallel");
 #endif
@@ -148,7 +150,20 @@ public:
         return all;
     }
 
-    // One line per rank on the master: its slab, grains, ghosts and time in messages.
+    // The rank that owns a grain at x (0 in a serial run).
+    int ownerOf(const dem::Vec<D>& x) const
+    {
+#ifdef ENTRAIN_WITH_MPI
+        if (parts_)
+        {
+            return parts_->ownerOf(x);
+        }
+#endif
+        (void)x;
+        return 0;
+    }
+
+    // One line per rank on the master: its part, grains, ghosts and time in messages.
     std::string loadReport(double wallTime) const
     {
         std::string report;
@@ -157,22 +172,28 @@ public:
         {
             const dem::Traffic& t = parts_->traffic();
             const std::vector<double> mine{double(Foam::Pstream::myProcNo()), parts_->slabBegin(),
-                                           parts_->slabEnd(), double(sim_.ownedGrains()),
+                                           parts_->slabEnd(), parts_->zBegin(), parts_->zEnd(),
+                                           double(sim_.ownedGrains()),
                                            double(parts_->ghosts()), t.waitSeconds,
                                            t.redistributeSeconds, double(t.migrated),
                                            double(t.bytes), wallTime};
             const std::vector<double> all = parts_->gather(mine);
             for (std::size_t k = 0; k + mine.size() <= all.size(); k += mine.size())
             {
-                char line[320];
+                const double* r = &all[k];
+                char z[64] = "";
+                if (parts_->slabsAlongZ() > 1)
+                {
+                    std::snprintf(z, sizeof z, ", z %.4g..%.4g m", r[3], r[4]);
+                }
+                char line[384];
                 std::snprintf(line, sizeof line,
-                              "  rank %d: x %.4g..%.4g m, %ld grains, %ld ghosts, %.3g s in "
+                              "  rank %d: x %.4g..%.4g m%s, %ld grains, %ld ghosts, %.3g s in "
                               "messages (%.0f %% of %.3g s), %.3g s redistributing, %ld migrated, "
                               "%.3g MB sent\n",
-                              int(all[k]), all[k + 1], all[k + 2], long(all[k + 3]),
-                              long(all[k + 4]), all[k + 5],
-                              all[k + 9] > 0 ? 100 * all[k + 5] / all[k + 9] : 0.0, all[k + 9],
-                              all[k + 6], long(all[k + 7]), all[k + 8] / 1e6);
+                              int(r[0]), r[1], r[2], z, long(r[5]), long(r[6]), r[7],
+                              r[11] > 0 ? 100 * r[7] / r[11] : 0.0, r[11], r[8], long(r[9]),
+                              r[10] / 1e6);
                 report += line;
             }
         }

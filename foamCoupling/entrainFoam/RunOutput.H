@@ -169,15 +169,14 @@ private:
     long count_ = 0;
     dem::PvdSeries grains_, bonds_;
 
-    // The rank that owns each grain of the whole system (its slab), for the VTK files.
+    // The rank that owns each grain of the whole system, for the VTK files.
     static std::vector<int> owners(const dem::Simulation<D>& whole, const Ranks<D>& ranks)
     {
         const auto& p = whole.particles();
         std::vector<int> rank(p.size(), 0);
-        const double slab = whole.box().length[0] / ranks.count();
         for (std::size_t i = 0; i < p.size(); ++i)
         {
-            rank[i] = std::clamp(static_cast<int>(p.position[i][0] / slab), 0, ranks.count() - 1);
+            rank[i] = ranks.ownerOf(p.position[i]);
         }
         return rank;
     }

@@ -106,12 +106,23 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
          << " m; DEM step " << format(sim.timeStep()).c_str() << " s (" << s.numerics.timeStepFactor
          << " of the stable limit " << format(limit).c_str() << " s, stiffness scale "
          << s.numerics.stiffnessScale << "); window " << endTime << " s" << endl;
-    Ranks<D> ranks(sim);
+    Ranks<D> ranks(sim, s.numerics.slabsAlongZ);
     if (ranks.parallel())
     {
-        Info << "Parallel: " << ranks.count() << " ranks, slabs of "
-             << format(sim.box().length[0] / ranks.count() / s.particles.diameter, 4).c_str()
-             << " d along x" << endl;
+        const int alongX = ranks.count() / s.numerics.slabsAlongZ;
+        Info << "Parallel: " << ranks.count() << " ranks, " << alongX << " slabs of "
+             << format(sim.box().length[0] / alongX / s.particles.diameter, 4).c_str()
+             << " d along x";
+        if (s.numerics.slabsAlongZ > 1)
+        {
+            Info << " by " << s.numerics.slabsAlongZ << " of "
+                 << format(sim.box().length[dem::spanwiseAxis] / s.numerics.slabsAlongZ /
+                               s.particles.diameter,
+                           4)
+                        .c_str()
+                 << " d along z";
+        }
+        Info << endl;
         if (!ranks.master())
         {
             monitor.events().clear(); // a restart's past events are the master's to keep

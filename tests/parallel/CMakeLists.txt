@@ -1,9 +1,9 @@
 # The DEM decomposed over MPI ranks against serial runs (label "parallel"): one GoogleTest program
-# with an MPI main, run on 1, 2 and 3 ranks (oversubscribed: the machine may have fewer cores).
+# with an MPI main, run on 1, 2, 3 and 4 ranks (oversubscribed: the machine may have fewer cores).
 add_executable(demParallelTests TestDecomposition.C)
 target_link_libraries(demParallelTests PRIVATE dem GTest::gtest)
 target_compile_options(demParallelTests PRIVATE ${ENTRAIN_CXX_WARNINGS})
-foreach(ranks 1 2 3)
+foreach(ranks 1 2 3 4)
   add_test(NAME demParallel.np${ranks}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} ${MPIEXEC_PREFLAGS}
                    $<TARGET_FILE:demParallelTests> ${MPIEXEC_POSTFLAGS})

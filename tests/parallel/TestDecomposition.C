@@ -163,6 +163,47 @@ TYPED_TEST(DecompositionTest, SameGrainsAsSerial)
     }
 }
 
+// (a') The same in 3D on a grid of slabs along x and z (slabsAlongZ 2: on 2 ranks two slabs
+// along z, on 4 ranks 2 x 2): up to 8 neighbours, grains migrating along z and diagonally.
+TEST(DecompositionGrid, SameGrainsAsSerialOnAnXzGrid)
+{
+    constexpr int D = 3;
+    if (worldSize() % 2 != 0)
+    {
+        GTEST_SKIP() << "a grid of two slabs along z needs an even number of ranks";
+    }
+    const long steps = 3000;
+    auto reference = shakenLattice<D>(13, 4, 8);
+    auto sim = reference;
+    reference.run(steps);
+    Decomposition<D> parts(sim, MPI_COMM_WORLD, 2);
+    EXPECT_EQ(parts.slabsAlongZ(), 2);
+    EXPECT_EQ(parts.ownerOf(sim.particles().position[0]), worldRank());
+    sim.run(steps);
+    const auto all = parts.gatherGrains();
+    long migrated = parts.traffic().migrated;
+    MPI_Allreduce(MPI_IN_PLACE, &migrated, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+    if (worldRank() != 0)
+    {
+        return;
+    }
+    const auto diff = compare(all, serialGrains(reference), sim.box());
+    ASSERT_TRUE(diff.sameIds);
+    std::cout << "    " << worldSize() << " ranks on an x-z grid: largest difference "
+              << diff.position / d << " d, " << migrated << " migrations\n";
+    EXPECT_LT(diff.position, 1e-10 * d);
+    EXPECT_LT(diff.velocity, 1e-8 * reference.maxSpeed());
+    EXPECT_GT(migrated, 0);
+}
+
+TEST(DecompositionGrid, RefusesSlabsAlongZThatDoNotDivideTheRanks)
+{
+    auto sim = shakenLattice<3>(13, 4, 8);
+    EXPECT_THROW({ Decomposition<3> parts(sim, MPI_COMM_WORLD, worldSize() + 1); }, InputError);
+    auto flat = shakenLattice<2>(25, 12, 1);
+    EXPECT_THROW({ Decomposition<2> parts(flat, MPI_COMM_WORLD, 2); }, InputError);
+}
+
 // (b) Kinematic grains moving at 5 m/s lap the periodic box three times (crossing every rank
 // border three times): a pair sliding on each other (one spins) keeps its spring, a bonded pair
 // keeps its bond, and both match the serial run at every check.
