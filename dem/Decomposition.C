@@ -181,7 +181,8 @@ std::vector<double> gatherToRoot(const std::vector<double>& local, MPI_Comm comm
 } // namespace
 
 template <int D>
-Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlongZ)
+Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlongZ,
+                                bool balanced)
     : sim_(sim), comm_(comm)
 {
     MPI_Comm_rank(comm_, &rank_);
@@ -199,10 +200,34 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlon
     auto& p = sim.particles_;
     slabs_[1] = slabsAlongZ;
     slabs_[0] = size_ / slabsAlongZ;
-    width_[0] = sim.box_.length[0] / slabs_[0];
-    width_[1] = D == 3 ? sim.box_.length[spanwiseAxis] / slabs_[1] : 0.0;
     cell_[0] = rank_ % slabs_[0];
     cell_[1] = rank_ / slabs_[0];
+    for (int a = 0; a < 2; ++a)
+    {
+        const double l = a == 0 ? sim.box_.length[0] : D == 3 ? sim.box_.length[spanwiseAxis] : 0.0;
+        bounds_[a].resize(slabs_[a] + 1);
+        for (int k = 0; k <= slabs_[a]; ++k)
+        {
+            bounds_[a][k] = l * k / slabs_[a];
+        }
+    }
+    if (balanced && slabs_[0] > 1)
+    {
+        // Slab borders along x between the grains that split them into equal counts (every rank
+        // holds all grains here, so all find the same borders).
+        std::vector<double> x;
+        x.reserve(p.size());
+        for (const auto& xi : p.position)
+        {
+            x.push_back(sim.box_.wrap(xi)[0]);
+        }
+        std::sort(x.begin(), x.end());
+        for (int k = 1; k < slabs_[0]; ++k)
+        {
+            const std::size_t at = x.size() * k / slabs_[0];
+            bounds_[0][k] = at == 0 ? 0.0 : 0.5 * (x[at - 1] + x[at]);
+        }
+    }
 
     // Skin and cutoff from all grains, so that every rank rebuilds with the same ones.
     double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
@@ -218,17 +243,29 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlon
         sim.skin_ = sim.settings_.skin > 0.0 ? sim.settings_.skin : 0.1 * 2.0 * smallest;
     }
     cutoff_ = 2.0 * largest + sim.skin_;
-    if (width_[0] < cutoff_ || (slabs_[1] > 1 && width_[1] < cutoff_))
+    double narrowest[2] = {HUGE_VAL, HUGE_VAL};
+    for (int a = 0; a < 2; ++a)
+    {
+        for (int k = 0; k < slabs_[a]; ++k)
+        {
+            narrowest[a] = std::min(narrowest[a], bounds_[a][k + 1] - bounds_[a][k]);
+        }
+    }
+    if (narrowest[0] < cutoff_ || (slabs_[1] > 1 && narrowest[1] < cutoff_))
     {
         std::ostringstream msg;
         msg << "the part of each of the " << size_ << " ranks (" << slabs_[0] << " slabs along x, "
-            << slabs_[1] << " along z: " << width_[0] << " m";
+            << slabs_[1] << " along z; the narrowest " << narrowest[0] << " m";
         if (slabs_[1] > 1)
         {
-            msg << " by " << width_[1] << " m";
+            msg << " by " << narrowest[1] << " m";
         }
         msg << ") must be at least one neighbour cutoff (" << cutoff_
             << " m = largest diameter plus skin) wide; use fewer ranks";
+        if (balanced)
+        {
+            msg << " or even slabs";
+        }
         throw InputError("domain", msg.str());
     }
     // The parts around this one (across the periodic sides), each once: two slabs have the same
@@ -305,27 +342,32 @@ template <int D> int Decomposition<D>::ownerOf(const VecD& x) const
     {
         return 0;
     }
-    const int ix = std::clamp(static_cast<int>(x[0] / width_[0]), 0, slabs_[0] - 1);
-    const int iz =
-        slabs_[1] > 1 ? std::clamp(static_cast<int>(x[spanwiseAxis] / width_[1]), 0, slabs_[1] - 1)
-                      : 0;
+    // The slab whose interval [bounds[k], bounds[k + 1]) holds c, the outer ones open-ended.
+    auto slabOf = [](const std::vector<double>& bounds, double c)
+    {
+        return static_cast<int>(std::upper_bound(bounds.begin() + 1, bounds.end() - 1, c) -
+                                (bounds.begin() + 1));
+    };
+    const int ix = slabOf(bounds_[0], x[0]);
+    const int iz = slabs_[1] > 1 ? slabOf(bounds_[1], x[spanwiseAxis]) : 0;
     return ix + slabs_[0] * iz;
 }
 
 template <int D> double Decomposition<D>::distanceToPart(const VecD& x, int q) const
 {
     // Along each divided axis the distance to q's interval across the periodic side; the larger.
-    auto along = [&](double coordinate, int axis, int index, double width)
+    auto along = [&](double coordinate, int axis, const std::vector<double>& bounds, int k)
     {
         const double l = sim_.box_.length[axis];
-        double d = coordinate - (index + 0.5) * width;
+        double d = coordinate - 0.5 * (bounds[k] + bounds[k + 1]);
         d -= l * std::round(d / l);
-        return std::max(0.0, std::abs(d) - 0.5 * width);
+        return std::max(0.0, std::abs(d) - 0.5 * (bounds[k + 1] - bounds[k]));
     };
-    double distance = along(x[0], 0, q % slabs_[0], width_[0]);
+    double distance = along(x[0], 0, bounds_[0], q % slabs_[0]);
     if (slabs_[1] > 1)
     {
-        distance = std::max(distance, along(x[spanwiseAxis], spanwiseAxis, q / slabs_[0], width_[1]));
+        distance =
+            std::max(distance, along(x[spanwiseAxis], spanwiseAxis, bounds_[1], q / slabs_[0]));
     }
     return distance;
 }

@@ -51,7 +51,9 @@ public:
     // springs), and keeps this rank's part. Rank r has slab r % (ranks / slabsAlongZ) along x and
     // r / (ranks / slabsAlongZ) along z. Throws InputError if a part is narrower than one
     // neighbour cutoff (largest diameter + skin) or slabsAlongZ does not divide the ranks.
-    Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlongZ = 1);
+    // balanced: slab borders along x where they split the grains into equal counts (an uneven
+    // bed), instead of at equal widths.
+    Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlongZ = 1, bool balanced = false);
     // Detaches; sim keeps this rank's grains (ghosts dropped, with bonds to them).
     ~Decomposition() override;
     Decomposition(const Decomposition&) = delete;
@@ -60,13 +62,10 @@ public:
     int rank() const { return rank_; }
     int ranks() const { return size_; }
     // [m] this rank's part: x from slabBegin to slabEnd, z (3D) from zBegin to zEnd.
-    double slabBegin() const { return cell_[0] * width_[0]; }
-    double slabEnd() const { return (cell_[0] + 1) * width_[0]; }
-    double zBegin() const { return slabs_[1] > 1 ? cell_[1] * width_[1] : 0.0; }
-    double zEnd() const
-    {
-        return slabs_[1] > 1 ? (cell_[1] + 1) * width_[1] : (D == 3 ? sim_.box_.length[D - 1] : 0.0);
-    }
+    double slabBegin() const { return bounds_[0][cell_[0]]; }
+    double slabEnd() const { return bounds_[0][cell_[0] + 1]; }
+    double zBegin() const { return bounds_[1][cell_[1]]; }
+    double zEnd() const { return bounds_[1][cell_[1] + 1]; }
     int slabsAlongZ() const { return slabs_[1]; }
     // The rank that owns a grain at x (inside the box).
     int ownerOf(const VecD& x) const;
@@ -107,7 +106,7 @@ private:
     int rank_ = 0, size_ = 1;
     int slabs_[2] = {1, 1};       // parts along x and along z
     int cell_[2] = {0, 0};        // this rank's place among them
-    double width_[2] = {0.0, 0.0}; // [m] Lx / slabs along x, Lz / slabs along z
+    std::vector<double> bounds_[2] = {{0.0, 0.0}, {0.0, 0.0}}; // [m] slab borders along x, z
     double cutoff_ = 0.0;         // [m]
     std::vector<int> neighbours_; // the ranks of the slabs on either side, once each
     // Per neighbour: the owned grains sent to it as ghosts, and where its ghosts sit here.

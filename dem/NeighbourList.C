@@ -231,8 +231,14 @@ template <int D> void NeighbourList<D>::build(const Particles<D>& p, const Box<D
 
 template <int D> void NeighbourList<D>::permute(const std::vector<std::size_t>& order)
 {
-    const int oldRows = static_cast<int>(offset.size()) - 1;
-    std::vector<int> newIndex(std::max(oldRows, 0), -1);
+    // Grains added since the last build (or before any) have no row yet: empty rows.
+    const int oldRows = std::max(static_cast<int>(offset.size()) - 1, 0);
+    int rows = oldRows;
+    for (std::size_t k : order)
+    {
+        rows = std::max(rows, static_cast<int>(k) + 1);
+    }
+    std::vector<int> newIndex(rows, -1);
     for (std::size_t k = 0; k < order.size(); ++k)
     {
         newIndex[order[k]] = static_cast<int>(k);
@@ -245,6 +251,11 @@ template <int D> void NeighbourList<D>::permute(const std::vector<std::size_t>& 
     for (std::size_t k = 0; k < order.size(); ++k)
     {
         const int i = static_cast<int>(order[k]);
+        if (i >= oldRows)
+        {
+            newOffset[k + 1] = static_cast<int>(newPartner.size());
+            continue;
+        }
         for (int e = offset[i]; e < offset[i + 1]; ++e)
         {
             if (newIndex[partner[e]] >= 0)

@@ -83,6 +83,7 @@ struct NumericsSettings
     double timeStepFactor = 0.2; // [-] DEM time step as a fraction of the stable limit
     double skin = 0.1;           // [d] Verlet skin, in smallest grain diameters
     int slabsAlongZ = 1;         // parallel runs, 3D: the ranks' grid has this many rows along z
+    bool balanceSlabs = false;   // parallel runs: slab borders along x at equal grain counts
 };
 
 struct CaseSettings

@@ -54,7 +54,8 @@ const Keys fluidKeys{"density", "kinematicViscosity"};
 const Keys windKeys{"uStar",          "kappa",     "roughness",
                     "zeroPlaneDepth", "dragModel", "exposureInterval"};
 const Keys couplingKeys{"mode", "interval", "spinUpTime", "initialFlow", "channelHeight"};
-const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin", "slabsAlongZ"};
+const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin", "slabsAlongZ",
+                        "balanceSlabs"};
 const Keys topKeys{"dimension", "particles", "contact",  "crust",   "bed",
                    "fluid",     "wind",      "coupling", "numerics"};
 // Keys that OpenFOAM itself may leave in a dictionary read from a file.
@@ -576,6 +577,7 @@ NumericsSettings readNumericsSettings(const Foam::dictionary& numerics)
     n.slabsAlongZ = numerics.found("slabsAlongZ")
                         ? static_cast<int>(s.integer("slabsAlongZ", 1, 1 << 20))
                         : 1;
+    n.balanceSlabs = numerics.found("balanceSlabs") && s.flag("balanceSlabs");
     s.check(
         [&]
         {
@@ -625,6 +627,14 @@ CaseSettings readCaseSettings(const Foam::dictionary& demProperties)
                        "is found, got "
                     << c.numerics.skin;
                 throw dem::InputError("numerics/skin", msg.str());
+            }
+            // A coupled run's ranks exchange with the cells of their own slab: the mesh is
+            // decomposed into even slabs.
+            if (c.numerics.balanceSlabs && c.coupling.coupled())
+            {
+                throw dem::InputError("numerics/balanceSlabs",
+                                      "must be false (or absent) in the coupled modes, whose "
+                                      "slabs are the mesh's even decomposition, got true");
             }
         });
     return c;

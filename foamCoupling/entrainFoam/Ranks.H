@@ -30,7 +30,8 @@ template <int D> class Ranks
 public:
     // Keeps this rank's part of sim, which holds the whole system on every rank; slabsAlongZ
     // (numerics/slabsAlongZ, 3D) divides the ranks into a grid of slabs along x and z.
-    explicit Ranks(dem::Simulation<D>& sim, int slabsAlongZ = 1) : sim_(sim)
+    // balanced (numerics/balanceSlabs): slab borders along x at equal grain counts.
+    explicit Ranks(dem::Simulation<D>& sim, int slabsAlongZ = 1, bool balanced = false) : sim_(sim)
     {
         if (!Foam::Pstream::parRun() || Foam::Pstream::nProcs() == 1)
         {
@@ -38,9 +39,10 @@ public:
         }
 #ifdef ENTRAIN_WITH_MPI
         MPI_Comm_dup(MPI_COMM_WORLD, &comm_);
-        parts_ = std::make_unique<dem::Decomposition<D>>(sim, comm_, slabsAlongZ);
+        parts_ = std::make_unique<dem::Decomposition<D>>(sim, comm_, slabsAlongZ, balanced);
 #else
         (void)slabsAlongZ;
+        (void)balanced;
         throw dem::InputError("parallel", "this entrainFoam was built without MPI "
                                           "(ENTRAIN_WITH_MPI=OFF): run it without -parallel");
 #endif

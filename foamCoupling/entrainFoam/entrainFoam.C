@@ -106,7 +106,7 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
          << " m; DEM step " << format(sim.timeStep()).c_str() << " s (" << s.numerics.timeStepFactor
          << " of the stable limit " << format(limit).c_str() << " s, stiffness scale "
          << s.numerics.stiffnessScale << "); window " << endTime << " s" << endl;
-    Ranks<D> ranks(sim, s.numerics.slabsAlongZ);
+    Ranks<D> ranks(sim, s.numerics.slabsAlongZ, s.numerics.balanceSlabs);
     if (ranks.parallel())
     {
         const int alongX = ranks.count() / s.numerics.slabsAlongZ;

@@ -196,6 +196,40 @@ TEST(DecompositionGrid, SameGrainsAsSerialOnAnXzGrid)
     EXPECT_GT(migrated, 0);
 }
 
+// (a'') An uneven bed (the grains of the left 60 % of a shaken lattice only): balanced slabs
+// split the grains into equal counts (within one lattice column) where even slabs would leave
+// the right-hand ranks almost empty, and the run still follows the serial one.
+TEST(DecompositionBalance, BalancedSlabsHoldEqualCountsAndFollowTheSerialRun)
+{
+    constexpr int D = 2;
+    auto reference = shakenLattice<D>(40, 8, 1);
+    std::vector<bool> right(reference.particles().size());
+    for (std::size_t i = 0; i < right.size(); ++i)
+    {
+        right[i] = reference.particles().position[i][0] > 0.6 * reference.box().length[0];
+    }
+    reference.removeGrains(right);
+    auto sim = reference;
+    const long steps = 2000;
+    reference.run(steps);
+    Decomposition<D> parts(sim, MPI_COMM_WORLD, 1, true);
+    long owned = static_cast<long>(sim.ownedGrains()), fewest = owned, most = owned;
+    MPI_Allreduce(MPI_IN_PLACE, &fewest, 1, MPI_LONG, MPI_MIN, MPI_COMM_WORLD);
+    MPI_Allreduce(MPI_IN_PLACE, &most, 1, MPI_LONG, MPI_MAX, MPI_COMM_WORLD);
+    EXPECT_LE(most - fewest, 8) << "one lattice column is 8 grains";
+    sim.run(steps);
+    const auto all = parts.gatherGrains();
+    if (worldRank() != 0)
+    {
+        return;
+    }
+    const auto diff = compare(all, serialGrains(reference), sim.box());
+    ASSERT_TRUE(diff.sameIds);
+    std::cout << "    " << worldSize() << " balanced slabs: " << fewest << " to " << most
+              << " grains per rank, largest difference " << diff.position / d << " d\n";
+    EXPECT_LT(diff.position, 1e-10 * d);
+}
+
 TEST(DecompositionGrid, RefusesSlabsAlongZThatDoNotDivideTheRanks)
 {
     auto sim = shakenLattice<3>(13, 4, 8);
