@@ -4,7 +4,7 @@
 // window (system/controlDict endTime), writing postProcessing/entrainment/takeoff.csv and
 // summary.json (DESIGN §9).
 //
-// usage: entrainFoam [-case DIR] [-stopAfter N] [-noVTK] [-restart] [-fluidOnly]
+// usage: entrainFoam [-case DIR] [-stopAfter N] [-noVTK] [-restart] [-fluidOnly] [-parallel]
 //   -stopAfter N   stop at the N-th take-off (the threshold search needs only the first)
 //   -noVTK         no VTK/ output (otherwise grains and bonds every writeInterval of
 //                  system/controlDict, in seconds of simulated time, for ParaView) and no
@@ -14,6 +14,8 @@
 //
 //   -fluidOnly     coupled modes: the solved wind alone, startTime to endTime (no grains)
 //   -spinUpOnly    coupled modes: the spin-up alone, kept in spinUp/ for initialFlow spinUp
+//   -parallel      under mpirun -np N: the DEM in slabs over the N ranks, the coupled modes on
+//                  the mesh decomposed into the same slabs; one set of outputs (docs/parallel.md)
 //
 // coupling/mode prescribed is the paper's log-law wind; oneWay and twoWay solve the wind above the
 // bed with OpenFOAM (CoupledRun.H, docs/coupling.md).
