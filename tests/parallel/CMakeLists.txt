@@ -21,3 +21,9 @@ foreach(_kind sand2D crust2D bed3D coupled)
   set_tests_properties(parallel.entrainFoam.${_kind} PROPERTIES LABELS "case;parallel"
     TIMEOUT 900 PROCESSORS 2)
 endforeach()
+
+# NPROCS=N in a case's Allrun: runParallel, thresholdArgs, decomposeCase of cases/bin/RunFunctions.
+add_test(NAME parallel.runFunctions
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testRunFunctions ${CMAKE_SOURCE_DIR})
+set_tests_properties(parallel.runFunctions PROPERTIES LABELS "case;parallel" TIMEOUT 300
+  PROCESSORS 2)
