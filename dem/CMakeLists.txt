@@ -11,6 +11,7 @@ add_library(dem
   Entrainment.C
   VtkWriter.C
   Simulation.C
+  Sleeping.C
 )
 target_include_directories(dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(dem PUBLIC Eigen3::Eigen)

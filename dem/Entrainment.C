@@ -93,8 +93,23 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim, const std::vector<b
     }
     if (lastUpdate_ < 0 || exposed_.size() != p.size() || sim.steps() - lastUpdate_ >= interval_)
     {
-        map_.compute(p, exposed_);
-        lastUpdate_ = sim.steps();
+        updateExposure(sim);
+    }
+    const bool sleeping = sim.sleeping().enabled;
+    if (sleeping)
+    {
+        lastDrag_.resize(p.size(), Vec<D>::Zero());
+        if (appliedUStar_ != wind_.uStar && !fluidVelocity_)
+        {
+            for (std::size_t i = 0; i < p.size(); ++i) // the kept drag is the old wind's
+            {
+                if (sim.asleep(i) && feelsWind(i, entrained))
+                {
+                    sim.wakeGrain(i);
+                }
+            }
+        }
+        appliedUStar_ = wind_.uStar;
     }
     total_.setZero();
     if (fluidVelocity_)
@@ -108,9 +123,9 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim, const std::vector<b
     }
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        if (!feelsWind(i, entrained))
+        if (!feelsWind(i, entrained) || (sleeping && sim.asleep(i)))
         {
-            continue;
+            continue; // a sleeping grain keeps its drag: the same wind at the same place
         }
         Vec<D> slip = -p.velocity[i];
         slip[0] += wind_.velocity(p.position[i][verticalAxis]);
@@ -121,6 +136,32 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim, const std::vector<b
     }
 }
 
+template <int D> void WindDrag<D>::updateExposure(Simulation<D>& sim)
+{
+    const auto& p = sim.particles();
+    lastUpdate_ = sim.steps();
+    if (!sim.sleeping().enabled)
+    {
+        map_.compute(p, exposed_);
+        return;
+    }
+    const bool allAsleep = sim.sleepingGrains() == sim.ownedGrains();
+    if (allAsleep && mapOfSleepingBed_ && exposed_.size() == p.size())
+    {
+        return; // nothing moved since the last map
+    }
+    const std::vector<double> before = exposed_;
+    map_.compute(p, exposed_);
+    mapOfSleepingBed_ = allAsleep;
+    for (std::size_t i = 0; i < p.size() && i < before.size(); ++i)
+    {
+        if (sim.asleep(i) && (before[i] > 0.0) != (exposed_[i] > 0.0))
+        {
+            sim.wakeGrain(i); // it starts or stops feeling the wind
+        }
+    }
+}
+
 template <int D>
 void WindDrag<D>::applyFluid(Simulation<D>& sim, const std::vector<bool>* entrained)
 {
@@ -128,15 +169,38 @@ void WindDrag<D>::applyFluid(Simulation<D>& sim, const std::vector<bool>* entrai
     const std::vector<Vec<D>>& u = *fluidVelocity_;
     impulse_.resize(p.size(), Vec<D>::Zero());
     const double dt = sim.timeStep();
+    const bool sleeping = sim.sleeping().enabled;
+    // [N/kg] the wake tolerance of the force per unit mass (forceTolerance is in weights)
+    const double g = sim.sleeping().forceTolerance * sim.gravity().norm();
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (!feelsWind(i, entrained))
         {
+            if (sleeping)
+            {
+                lastDrag_[i].setZero();
+            }
             continue;
         }
         const Vec<D> slip = (i < u.size() ? u[i] : Vec<D>::Zero()) - p.velocity[i];
         const Vec<D> f = drag::force(p.mass[i], 2.0 * p.radius[i], relaxation_[i],
                                      fluid_.kinematicViscosity, slip);
+        if (sleeping && sim.asleep(i))
+        {
+            // The grain keeps its drag (the engine holds it); the flow gives it that impulse.
+            const double tolerance = g * p.mass[i];
+            if ((f - lastDrag_[i]).squaredNorm() > tolerance * tolerance)
+            {
+                sim.wakeGrain(i);
+            }
+            total_ += lastDrag_[i];
+            impulse_[i] += lastDrag_[i] * dt;
+            continue;
+        }
+        if (sleeping)
+        {
+            lastDrag_[i] = f;
+        }
         p.force[i] += f;
         total_ += f;
         impulse_[i] += f * dt;

@@ -2,7 +2,9 @@
 //   WindDrag           a force hook: log-law wind (or a flow solver's velocity) at each exposed
 //                      grain's centre, Schiller–Naumann drag; exposure recomputed from a height
 //                      map every exposureInterval steps; a grain that has been entrained is
-//                      always exposed.
+//                      always exposed. Sleeping grains keep the drag they fell asleep with; one
+//                      wakes when it becomes exposed or hidden, when u* changes, or (coupled) when
+//                      its drag at rest moves away from the kept one by the sleeping tolerance.
 //   EntrainmentMonitor records each grain once, at the step its bottom (y - r) first rises above
 //                      the bed surface: time, id, group, position, velocity, take-off speed
 //                      sqrt(u^2 + w^2) and angle atan2(w, u).
@@ -109,6 +111,14 @@ private:
     Vec<D> total_ = Vec<D>::Zero();
     const std::vector<Vec<D>>* fluidVelocity_ = nullptr;
     std::vector<Vec<D>> impulse_;
+    // Sleeping grains (Simulation::sleeping()): the drag of each grain at its last awake step
+    // (the one it keeps asleep), the u* it was computed with, and whether the exposure map was
+    // made with every grain asleep (then nothing has moved since).
+    std::vector<Vec<D>> lastDrag_;
+    double appliedUStar_ = -1.0;
+    bool mapOfSleepingBed_ = false;
+
+    void updateExposure(Simulation<D>& sim);
 };
 
 } // namespace dem

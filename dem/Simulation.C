@@ -12,6 +12,14 @@
 namespace dem
 {
 
+void SleepSettings::validate() const
+{
+    requirePositive("numerics/sleepingCoeffs/speed", speed);
+    requirePositive("numerics/sleepingCoeffs/forceTolerance", forceTolerance);
+    requireInRange("numerics/sleepingCoeffs/checkInterval", checkInterval, 1, 1e9);
+    requireInRange("numerics/sleepingCoeffs/quietChecks", quietChecks, 1, 1e9);
+}
+
 template <int D>
 Simulation<D>::Simulation(const Box<D>& box, const ContactParameters& contact,
                           const EngineSettings<D>& settings)
@@ -19,6 +27,10 @@ Simulation<D>::Simulation(const Box<D>& box, const ContactParameters& contact,
 {
     contact_.validate();
     requirePositive("numerics/stiffnessScale", settings_.stiffnessScale);
+    if (settings_.sleeping.enabled)
+    {
+        settings_.sleeping.validate();
+    }
     for (int a = 0; a < D; ++a)
     {
         requirePositive("domain/length", box_.length[a]);
@@ -81,6 +93,7 @@ template <int D> void Simulation<D>::removeGrains(const std::vector<bool>& remov
     particles_.removeIf(remove);
     forcesValid_ = false;
     timeStepChecked_ = false;
+    wakeAll();
 }
 
 template <int D> void Simulation<D>::setStiffnessScale(double scale)
@@ -104,6 +117,7 @@ template <int D> void Simulation<D>::setStiffnessScale(double scale)
     forcesValid_ = false;
     timeStepChecked_ = false;
     dt_ = 0.0;
+    wakeAll();
 }
 
 template <int D> void Simulation<D>::fixGrain(std::size_t i)
@@ -112,6 +126,79 @@ template <int D> void Simulation<D>::fixGrain(std::size_t i)
     particles_.inverseInertia[i] = 0.0;
     particles_.velocity[i].setZero();
     particles_.angularVelocity[i] = Space<D>::zeroSpin();
+    wakeAll();
+}
+
+template <int D> void Simulation<D>::setExchange(GhostExchange<D>* exchange)
+{
+    if (exchange && settings_.sleeping.enabled)
+    {
+        throw InputError("numerics/sleeping",
+                         "sleeping grains do not work with a domain decomposition over MPI ranks "
+                         "(docs/numerics.md); switch numerics/sleeping off or run on one rank");
+    }
+    exchange_ = exchange;
+    forcesValid_ = false;
+}
+
+template <int D> void Simulation<D>::setSleeping(const SleepSettings& sleeping)
+{
+    if (sleeping.enabled)
+    {
+        sleeping.validate();
+        if (exchange_)
+        {
+            throw InputError("numerics/sleeping",
+                             "sleeping grains do not work with a domain decomposition over MPI "
+                             "ranks (docs/numerics.md); switch numerics/sleeping off or run on "
+                             "one rank");
+        }
+    }
+    settings_.sleeping = sleeping;
+    wakeAll();
+}
+
+template <int D> void Simulation<D>::growSleepState()
+{
+    const std::size_t n = particles_.size();
+    if (n < asleep_.size())
+    {
+        wakeAll();
+        return;
+    }
+    asleep_.resize(n, 0);
+    wakeRequest_.resize(n, 0);
+    changing_.resize(n, 0);
+    quiet_.resize(n, 0);
+    checkForce_.resize(n, VecD::Zero());
+    restForce_.resize(n, VecD::Zero());
+    restTorque_.resize(n, Space<D>::zeroSpin());
+    sleepForce_.resize(n, VecD::Zero());
+    sleepTorque_.resize(n, Space<D>::zeroSpin());
+    hookForce_.resize(n, VecD::Zero());
+    hookTorque_.resize(n, Space<D>::zeroSpin());
+    sleepListsValid_ = false;
+}
+
+template <int D> void Simulation<D>::wakeAll()
+{
+    const std::size_t n = particles_.size();
+    wakeUps_ += static_cast<long>(sleepers_.size());
+    asleep_.assign(n, 0);
+    wakeRequest_.assign(n, 0);
+    changing_.assign(n, 0);
+    quiet_.assign(n, 0);
+    checkForce_.assign(n, VecD::Zero());
+    restForce_.assign(n, VecD::Zero());
+    restTorque_.assign(n, Space<D>::zeroSpin());
+    sleepForce_.assign(n, VecD::Zero());
+    sleepTorque_.assign(n, Space<D>::zeroSpin());
+    hookForce_.assign(n, VecD::Zero());
+    hookTorque_.assign(n, Space<D>::zeroSpin());
+    sleepers_.clear();
+    borderSleepers_.clear();
+    wakeList_.clear();
+    sleepListsValid_ = false;
 }
 
 template <int D> void Simulation<D>::setBondParameters(const BondParameters& b)
@@ -191,6 +278,7 @@ template <int D> void Simulation<D>::restoreState(const std::vector<ContactRecor
         }
     }
     forcesValid_ = true; // the loaded forces are those of this state
+    wakeAll();           // a restart starts with every grain awake (docs/numerics.md)
 }
 
 template <int D> double Simulation<D>::criticalTimeStep() const
@@ -289,6 +377,7 @@ template <int D> void Simulation<D>::rebuild()
         exchange_->afterBuild(*this);
     }
     positionAtBuild_ = p.position;
+    sleepListsValid_ = false; // the rows of the list changed
     // Grains that can touch a wall before the next rebuild (they move less than half the skin).
     const double height = box_.length[verticalAxis];
     wallCandidates_.clear();
@@ -337,8 +426,7 @@ template <int D> void Simulation<D>::halfKickAndDrift()
     auto& p = particles_;
     const double h = 0.5 * dt_;
     double maxMove2 = maxDisplacement2_;
-    const std::size_t owned = ownedGrains();
-    for (std::size_t i = 0; i < owned; ++i)
+    auto advance = [&](std::size_t i)
     {
         p.velocity[i] += h * p.inverseMass[i] * p.force[i];
         p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
@@ -348,6 +436,25 @@ template <int D> void Simulation<D>::halfKickAndDrift()
         {
             maxMove2 = move2;
         }
+    };
+    if (settings_.sleeping.enabled && !sleepListsValid_)
+    {
+        refreshSleepLists();
+    }
+    if (!sleepers_.empty()) // sleeping grains keep their place
+    {
+        for (const int i : awake_)
+        {
+            advance(i);
+        }
+    }
+    else
+    {
+        const std::size_t owned = ownedGrains();
+        for (std::size_t i = 0; i < owned; ++i)
+        {
+            advance(i);
+        }
     }
     maxDisplacement2_ = maxMove2;
 }
@@ -356,11 +463,29 @@ template <int D> void Simulation<D>::halfKick()
 {
     auto& p = particles_;
     const double h = 0.5 * dt_;
-    const std::size_t owned = ownedGrains();
-    for (std::size_t i = 0; i < owned; ++i)
+    auto kick = [&](std::size_t i)
     {
         p.velocity[i] += h * p.inverseMass[i] * p.force[i];
         p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
+    };
+    if (settings_.sleeping.enabled && !sleepListsValid_)
+    {
+        refreshSleepLists();
+    }
+    if (!sleepers_.empty())
+    {
+        for (const int i : awake_)
+        {
+            kick(i);
+        }
+    }
+    else
+    {
+        const std::size_t owned = ownedGrains();
+        for (std::size_t i = 0; i < owned; ++i)
+        {
+            kick(i);
+        }
     }
 }
 
@@ -370,26 +495,77 @@ template <int D> void Simulation<D>::computeForces(bool advanceHistory)
     auto& p = particles_;
     const VecD g = settings_.gravity;
     const std::size_t owned = ownedGrains();
-    for (std::size_t i = 0; i < p.size(); ++i)
+    if (settings_.sleeping.enabled && !sleepListsValid_)
     {
-        p.force[i] = i < owned ? VecD(p.mass[i] * g) : VecD(VecD::Zero()); // ghosts: pairs only
-        p.torque[i] = Space<D>::zeroSpin();
+        refreshSleepLists();
     }
-    pairForces(historyDt);
+    const bool anyAsleep = !sleepers_.empty();
+    if (anyAsleep)
+    {
+        // A sleeping grain with an awake partner starts from its constant loads, and the pairs
+        // and bonds with awake grains add the rest; the force of one without any is its
+        // constant load already.
+        for (const int i : awake_)
+        {
+            p.force[i] = p.mass[i] * g;
+            p.torque[i] = Space<D>::zeroSpin();
+        }
+        for (const int i : borderSleepers_)
+        {
+            p.force[i] = restForce_[i];
+            p.torque[i] = restTorque_[i];
+        }
+        pairForces<true>(historyDt);
+    }
+    else
+    {
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            p.force[i] = i < owned ? VecD(p.mass[i] * g) : VecD(VecD::Zero()); // ghosts: pairs
+            p.torque[i] = Space<D>::zeroSpin();
+        }
+        pairForces<false>(historyDt);
+    }
     wallForces(historyDt);
     bondForces(historyDt);
     if (exchange_)
     {
         exchange_->returnGhostForces(*this); // before the hooks: they act on owned grains
     }
+    // Before a sleep check the hooks' share of the force is kept: a grain that falls asleep
+    // keeps it as a constant load (the hooks skip sleeping grains).
+    const bool beforeCheck = settings_.sleeping.enabled &&
+                             (steps_ + 1) % settings_.sleeping.checkInterval == 0 && advanceHistory;
+    if (beforeCheck)
+    {
+        for (const int i : awake_)
+        {
+            hookForce_[i] = p.force[i];
+            hookTorque_[i] = p.torque[i];
+        }
+    }
     for (auto& hook : hooks_)
     {
         hook(*this);
     }
+    if (beforeCheck)
+    {
+        for (const int i : awake_)
+        {
+            hookForce_[i] = p.force[i] - hookForce_[i];
+            hookTorque_[i] = p.torque[i] - hookTorque_[i];
+        }
+    }
+    if (anyAsleep)
+    {
+        updateSleepers();
+    }
     forcesValid_ = true;
 }
 
-template <int D> void Simulation<D>::pairForces(double historyDt)
+template <int D>
+template <bool Sleeping>
+void Simulation<D>::pairForces(double historyDt)
 {
     auto& p = particles_;
     auto& list = list_;
@@ -406,14 +582,18 @@ template <int D> void Simulation<D>::pairForces(double historyDt)
     const double* r = p.radius.data();
     VecD* f = p.force.data();
     SpinD* t = p.torque.data();
+    const std::uint8_t* asleep = asleep_.data();
+    std::uint8_t* wake = wakeRequest_.data();
+    const double wakeSpeed2 = settings_.sleeping.speed * settings_.sleeping.speed;
 
-    for (int i = 0; i < n; ++i)
+    auto row = [&](int i)
     {
         const int begin = list.offset[i], end = list.offset[i + 1];
         if (begin == end)
         {
-            continue;
+            return;
         }
+        [[maybe_unused]] const bool iAsleep = Sleeping && asleep[i];
         const VecD xi = x[i];
         const VecD vi = v[i];
         const SpinD wi = w[i];
@@ -423,6 +603,13 @@ template <int D> void Simulation<D>::pairForces(double historyDt)
         for (int k = begin; k < end; ++k)
         {
             const int j = list.partner[k];
+            if constexpr (Sleeping)
+            {
+                if (iAsleep && asleep[j])
+                {
+                    continue; // both at rest: a constant load, kept in restForce_
+                }
+            }
             const VecD d = xi - x[j] - list.shift[list.image[k]];
             const double reach = ri + r[j];
             const double d2 = d.squaredNorm();
@@ -433,6 +620,18 @@ template <int D> void Simulation<D>::pairForces(double historyDt)
                     list.shear[k].setZero();
                 }
                 continue;
+            }
+            if constexpr (Sleeping)
+            {
+                // A touching awake grain faster than the sleeping speed wakes its partner.
+                if (iAsleep && v[j].squaredNorm() > wakeSpeed2)
+                {
+                    wake[i] = 1;
+                }
+                else if (asleep[j] && vi.squaredNorm() > wakeSpeed2)
+                {
+                    wake[j] = 1;
+                }
             }
             const double inverseDistance = 1.0 / std::sqrt(d2);
             const VecD nrm = d * inverseDistance; // from j to i
@@ -456,44 +655,72 @@ template <int D> void Simulation<D>::pairForces(double historyDt)
         }
         f[i] += fi;
         t[i] += ti;
+    };
+    if constexpr (Sleeping)
+    {
+        for (const int i : activeRows_)
+        {
+            row(i);
+        }
     }
+    else
+    {
+        for (int i = 0; i < n; ++i)
+        {
+            row(i);
+        }
+    }
+}
+
+template <int D>
+void Simulation<D>::wallContact(int i, int wall, const VecD& velocity, const SpinD& spin,
+                                VecD& shear, double historyDt, VecD& force, SpinD& torque) const
+{
+    const auto& p = particles_;
+    const double y = p.position[i][verticalAxis];
+    const double ri = p.radius[i];
+    const double overlap = wall == 0 ? ri - y : ri - (box_.length[verticalAxis] - y);
+    force = VecD::Zero();
+    torque = Space<D>::zeroSpin();
+    if (overlap <= 0.0)
+    {
+        shear.setZero();
+        return;
+    }
+    VecD nrm = VecD::Zero(); // from the wall into the box
+    nrm[verticalAxis] = wall == 0 ? 1.0 : -1.0;
+    const double sqrtMass = std::sqrt(p.mass[i]); // the wall does not move
+    const double dampN = 2.0 * contact_.normalDampingRatio * std::sqrt(kn_) * sqrtMass;
+    const double dampS = 2.0 * contact_.tangentialDampingRatio * std::sqrt(ks_) * sqrtMass;
+    const VecD vRel = velocity - Space<D>::spinCross(ri * spin, nrm);
+    const double vn = vRel.dot(nrm);
+    const VecD vt = vRel - vn * nrm;
+    const double fn = contact::normalForce(kn_, dampN, overlap, -vn);
+    const VecD ft = contact::tangentialForce(shear, nrm, vt, historyDt, ks_, dampS,
+                                             contact_.friction * std::max(fn, 0.0));
+    force = fn * nrm + ft;
+    torque = -ri * Space<D>::cross(nrm, ft);
 }
 
 template <int D> void Simulation<D>::wallForces(double historyDt)
 {
     auto& p = particles_;
-    const double twoBetaN = 2.0 * contact_.normalDampingRatio;
-    const double twoBetaS = 2.0 * contact_.tangentialDampingRatio;
-    const double mu = contact_.friction;
-    const double sqrtKn = std::sqrt(kn_), sqrtKs = std::sqrt(ks_);
-    const double height = box_.length[verticalAxis];
     const int walls = box_.topWall ? 2 : 1;
-
+    const bool anyAsleep = !sleepers_.empty();
     for (const int i : wallCandidates_)
     {
-        const double y = p.position[i][verticalAxis];
-        const double ri = p.radius[i];
+        if (anyAsleep && asleep_[i])
+        {
+            continue; // in restForce_
+        }
         for (int wall = 0; wall < walls; ++wall)
         {
-            const double overlap = wall == 0 ? ri - y : ri - (height - y);
-            VecD& shear = wallShear_[wall][i];
-            if (overlap <= 0.0)
-            {
-                shear.setZero();
-                continue;
-            }
-            VecD nrm = VecD::Zero(); // from the wall into the box
-            nrm[verticalAxis] = wall == 0 ? 1.0 : -1.0;
-            const double sqrtMass = std::sqrt(p.mass[i]); // the wall does not move
-            const VecD vRel = p.velocity[i] - Space<D>::spinCross(ri * p.angularVelocity[i], nrm);
-            const double vn = vRel.dot(nrm);
-            const VecD vt = vRel - vn * nrm;
-            const double fn = contact::normalForce(kn_, twoBetaN * sqrtKn * sqrtMass, overlap, -vn);
-            const VecD ft =
-                contact::tangentialForce(shear, nrm, vt, historyDt, ks_,
-                                         twoBetaS * sqrtKs * sqrtMass, mu * std::max(fn, 0.0));
-            p.force[i] += fn * nrm + ft;
-            p.torque[i] -= ri * Space<D>::cross(nrm, ft);
+            VecD force;
+            SpinD torque;
+            wallContact(i, wall, p.velocity[i], p.angularVelocity[i], wallShear_[wall][i],
+                        historyDt, force, torque);
+            p.force[i] += force;
+            p.torque[i] += torque;
         }
     }
 }
@@ -503,6 +730,7 @@ template <int D> void Simulation<D>::bondForces(double historyDt)
     auto& p = particles_;
     const double youngs = bondParameters_.youngsModulus;
     const double shearRatio = 1.0 / bondParameters_.stiffnessRatio;
+    const bool anyAsleep = !sleepers_.empty();
     for (auto& b : bonds_)
     {
         if (b.broken)
@@ -510,6 +738,10 @@ template <int D> void Simulation<D>::bondForces(double historyDt)
             continue;
         }
         const int i = b.i, j = b.j;
+        if (anyAsleep && asleep_[i] && asleep_[j])
+        {
+            continue; // a bond between grains at rest carries a constant load (restForce_)
+        }
         const double ri = p.radius[i], rj = p.radius[j];
         const VecD d = box_.minimumImage(p.position[i], p.position[j]);
         const VecD nrm = d.normalized(); // from j to i
@@ -565,6 +797,11 @@ template <int D> void Simulation<D>::bondForces(double historyDt)
             b.shearForce.setZero();
             b.moment = Space<D>::zeroSpin();
             ++bondsBroken_;
+            if (anyAsleep) // the grains of a broken bond wake up
+            {
+                wakeGrain(i);
+                wakeGrain(j);
+            }
             continue;
         }
         const VecD f = b.normalForce * nrm + b.shearForce;
@@ -578,6 +815,11 @@ template <int D> void Simulation<D>::bondForces(double historyDt)
 
 template <int D> void Simulation<D>::step()
 {
+    const bool sleeping = settings_.sleeping.enabled;
+    if (sleeping && asleep_.size() != particles_.size())
+    {
+        growSleepState(); // grains were added (awake); the others sleep on
+    }
     if (!timeStepChecked_)
     {
         checkTimeStep();
@@ -606,6 +848,10 @@ template <int D> void Simulation<D>::step()
     halfKick();
     time_ += dt_;
     ++steps_;
+    if (sleeping && steps_ % settings_.sleeping.checkInterval == 0)
+    {
+        fallAsleep();
+    }
 }
 
 template <int D> void Simulation<D>::run(long steps)

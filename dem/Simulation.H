@@ -8,6 +8,8 @@
 //                     stable step grows as 1/sqrt(scale); changes the answer)  -     1
 //   timeStepFactor    deltaT as a fraction of the stable limit                 -     0.2
 //   skin              Verlet skin as a fraction of the smallest diameter       -     0.1
+//   sleeping          grains at rest stop being integrated (SleepSettings)     -     off
+//   sleepingCoeffs    speed, forceTolerance, checkInterval, quietChecks (below)
 #pragma once
 
 #include "Box.H"
@@ -22,11 +24,33 @@
 namespace dem
 {
 
+// Sleeping grains (docs/numerics.md, "Sleeping grains"). A grain is quiet at a check when its
+// speed and the speed of its surface (|omega| r) are at most `speed`, its net force is at most
+// forceTolerance of its weight, and its net force changed by at most that since the previous
+// check; after quietChecks consecutive quiet checks it falls asleep: its velocity and spin are set
+// to zero and it is no longer integrated. Pairs, walls and bonds of sleeping grains among
+// themselves are not computed (their loads are constant and kept); pairs and bonds with awake
+// grains are. A sleeping grain wakes when its net force or torque moves away from the one it
+// slept with by more than the tolerance (a load change, also of wind drag or exposure), when a
+// touching awake grain moves faster than `speed`, or when one of its bonds breaks.
+struct SleepSettings
+{
+    bool enabled = false;
+    double speed = 1e-5;         // [m/s] quiet below this speed (and surface speed |omega| r)
+    double forceTolerance = 0.1; // [grain weights m g] on the net force and on its change
+    int checkInterval = 50;      // [steps] between two quiet checks
+    int quietChecks = 20;        // consecutive quiet checks before a grain falls asleep
+
+    // Throws InputError naming numerics/sleepingCoeffs/<key> if a value is out of range.
+    void validate() const;
+};
+
 template <int D> struct EngineSettings
 {
     Vec<D> gravity = gravityDown(); // [m/s^2]
     double stiffnessScale = 1.0;    // [-] multiplies kn and ks
     double skin = 0.0;              // [m] Verlet skin; 0 means 0.1 of the smallest diameter
+    SleepSettings sleeping;         // off by default
 
     static Vec<D> gravityDown()
     {
@@ -92,14 +116,12 @@ public:
     const Particles<D>& particles() const { return particles_; }
     const Box<D>& box() const { return box_; }
     const ContactParameters& contact() const { return contact_; }
+    const VecD& gravity() const { return settings_.gravity; } // [m/s^2]
     const NeighbourList<D>& neighbours() const { return list_; }
     std::size_t ownedGrains() const { return particles_.size() - ghosts_; }
     // Attaches a decomposition (non-owning; it detaches itself when destroyed); nullptr detaches.
-    void setExchange(GhostExchange<D>* exchange)
-    {
-        exchange_ = exchange;
-        forcesValid_ = false;
-    }
+    // Sleeping grains are refused (InputError) with a decomposition over ranks.
+    void setExchange(GhostExchange<D>* exchange);
 
     // Adds a grain at rest; returns its index. Invalidates forces and the neighbour list.
     std::size_t addGrain(const VecD& x, double radius, double density, Group group = Group::sand);
@@ -155,6 +177,29 @@ public:
     // Rebuilds the neighbour list now (wraps positions into the box).
     void refreshNeighbours() { rebuild(); }
 
+    // Sleeping grains (SleepSettings). Changing the settings wakes every grain, and so do
+    // removing or fixing grains and restoreState: a restart starts awake. Added grains start
+    // awake and leave the others asleep.
+    void setSleeping(const SleepSettings& sleeping);
+    const SleepSettings& sleeping() const { return settings_.sleeping; }
+    bool asleep(std::size_t i) const { return i < asleep_.size() && asleep_[i]; }
+    std::size_t sleepingGrains() const { return sleepers_.size(); }
+    // A force hook's way to report that the load of a sleeping grain changed: it wakes at the
+    // end of this force evaluation. Hooks skip sleeping grains otherwise: the engine keeps the
+    // hook force a grain had when it fell asleep.
+    void wakeGrain(std::size_t i)
+    {
+        if (asleep(i) && !wakeRequest_[i])
+        {
+            wakeRequest_[i] = 1;
+            wakeList_.push_back(static_cast<int>(i));
+        }
+    }
+    // Falls asleep and wake-ups since the start (diagnostics).
+    long fallsAsleep() const { return fallsAsleep_; }
+    long wakeUps() const { return wakeUps_; }
+    void wakeAll();
+
     double time() const { return time_; }
     long steps() const { return steps_; }
     double skin() const { return skin_; }
@@ -196,12 +241,43 @@ private:
     GhostExchange<D>* exchange_ = nullptr;
     std::size_t ghosts_ = 0; // the last ghosts_ grains are ghosts (zero in a serial run)
 
+    // Sleeping grains: per grain flags and the constant loads of the sleeping ones.
+    std::vector<std::uint8_t> asleep_;
+    std::vector<std::uint8_t> wakeRequest_; // set by a fast touching grain or a broken bond
+    std::vector<std::uint8_t> changing_;    // grains falling asleep or waking in this transition
+    std::vector<int> quiet_;                // consecutive quiet checks; -1: asleep, no reference yet
+    std::vector<VecD> checkForce_;          // [N] net force at the last check
+    std::vector<VecD> restForce_;           // [N] asleep: gravity + walls + sleeping partners
+    std::vector<SpinD> restTorque_;         // [N m]
+    std::vector<VecD> sleepForce_;          // [N] asleep: the net force it sleeps with
+    std::vector<SpinD> sleepTorque_;        // [N m]
+    std::vector<int> awake_;                // owned grains that are integrated
+    std::vector<int> sleepers_;
+    std::vector<int> borderSleepers_; // sleeping, with an awake grain in the list or a bond
+    std::vector<int> wakeList_;       // sleeping grains with a wake request
+    std::vector<int> activeRows_;     // list rows holding a pair with an awake grain
+    std::vector<VecD> hookForce_;     // [N] force of the hooks at the step before a check
+    std::vector<SpinD> hookTorque_;   // [N m]
+    bool sleepListsValid_ = false;
+    long fallsAsleep_ = 0, wakeUps_ = 0;
+
     void rebuild();
     // advanceHistory = false evaluates the forces of the current state without adding the step's
     // increments to the springs and bonds (the first evaluation, after a change of the grains).
     void computeForces(bool advanceHistory = true);
-    void pairForces(double historyDt);
+    template <bool Sleeping> void pairForces(double historyDt);
     void wallForces(double historyDt);
+    // The force and torque of grain i's contact with a wall at the given velocity and spin.
+    void wallContact(int i, int wall, const VecD& velocity, const SpinD& spin, VecD& shear,
+                     double historyDt, VecD& force, SpinD& torque) const;
+    // Sleeping: the transitions, the lists of awake grains and active rows, the loads of pairs and
+    // bonds between grains at rest (zero velocity: springs only).
+    void fallAsleep();
+    void updateSleepers();
+    void applyWakeUps(const std::vector<int>& woken);
+    void refreshSleepLists();
+    void addRestLoads(bool add);
+    void growSleepState();
     void bondForces(double historyDt);
     void halfKickAndDrift();
     void halfKick();
