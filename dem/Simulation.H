@@ -36,7 +36,7 @@ namespace dem
 struct SleepSettings
 {
     bool enabled = false;
-    double speed = 1e-5;         // [m/s] quiet below this speed (and surface speed |omega| r)
+    double speed = 1e-6;         // [m/s] quiet below this speed (and surface speed |omega| r)
     double forceTolerance = 0.1; // [grain weights m g] on the net force and on its change
     int checkInterval = 50;      // [steps] between two quiet checks
     int quietChecks = 20;        // consecutive quiet checks before a grain falls asleep

@@ -11,6 +11,7 @@ add_executable(demTests
   TestVtk.C
   TestImpact.C
   TestTimeStep.C
+  TestSleeping.C
 )
 target_link_libraries(demTests PRIVATE dem GTest::gtest_main)
 target_compile_options(demTests PRIVATE ${ENTRAIN_CXX_WARNINGS})

@@ -1,0 +1,267 @@
+// Sleeping grains (SleepSettings, docs/numerics.md): a calm bed falls asleep and stays where the
+// awake bed is, a grain dropped on it wakes its neighbours and bounces as on the awake bed, a
+// broken bond wakes its grains, a restart wakes every grain without changing the answer, and the
+// settings are checked.
+#include "Bed.H"
+#include "BedFile.H"
+#include "Error.H"
+#include "TestHelpers.H"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <iostream>
+#include <unistd.h>
+
+using namespace dem;
+using namespace dem::test;
+
+namespace
+{
+// A small settled 2D bed (about 260 grains, 30 d wide, 8 d deep) made by the paper's procedure
+// at the sandBed case's stiffness scale (1e-3) and left to calm down further, made once and
+// copied for each test.
+Simulation<2> smallBed()
+{
+    static const Simulation<2> bed = []
+    {
+        BedParameters b;
+        b.length = 30;
+        b.grains = 600;
+        b.height = 60;
+        b.cutHeight = 8;
+        Simulation<2> sim = BedBuilder<2>(GrainParameters{}, b, ContactParameters{}, 1e-3).create();
+        sim.setTimeStep(0.2 * sim.criticalTimeStep());
+        sim.run(20000); // calmer than the procedure's 1e-4 m/s
+        return sim;
+    }();
+    return bed;
+}
+
+SleepSettings sleepingOn()
+{
+    SleepSettings s;
+    s.enabled = true;
+    return s;
+}
+
+double maxDistance(const Simulation<2>& a, const Simulation<2>& b)
+{
+    double d = 0.0;
+    for (std::size_t i = 0; i < a.particles().size(); ++i)
+    {
+        d = std::max(d, (a.particles().position[i] - b.particles().position[i]).norm());
+    }
+    return d;
+}
+
+constexpr long calmSteps = 20000; // 5.4 ms at the bed's step, 20 quiet-check windows
+} // namespace
+
+TEST(Sleeping, IsOffByDefault)
+{
+    Simulation<2> sim = smallBed();
+    EXPECT_FALSE(sim.sleeping().enabled);
+    sim.run(2000);
+    EXPECT_EQ(sim.sleepingGrains(), 0u);
+    EXPECT_EQ(sim.fallsAsleep(), 0);
+}
+
+TEST(Sleeping, CalmBedFallsAsleepAndStaysWhereTheAwakeBedIs)
+{
+    Simulation<2> awake = smallBed();
+    Simulation<2> sleeping = smallBed();
+    sleeping.setSleeping(sleepingOn());
+    awake.run(calmSteps);
+    sleeping.run(calmSteps);
+
+    const double n = static_cast<double>(sleeping.particles().size());
+    const double fraction = sleeping.sleepingGrains() / n;
+    EXPECT_GT(fraction, 0.9) << "fraction asleep after " << calmSteps << " steps";
+    // The sleeping bed is where the awake one is, to 1e-5 of a diameter...
+    EXPECT_LT(maxDistance(awake, sleeping), 1e-5 * diameter);
+    std::cout << "asleep " << fraction << ", max distance " << maxDistance(awake, sleeping) / diameter
+              << " d\n";
+    // ... and holds the same energy: potential to 1e-9 of N m g d, elastic to 1e-3.
+    const Energy ea = awake.energy(), es = sleeping.energy();
+    EXPECT_LT(std::abs(ea.gravitational - es.gravitational), 1e-9 * n * grainMass() * 9.81 * diameter);
+    EXPECT_LT(std::abs(ea.elastic - es.elastic), 1e-3 * ea.elastic);
+    // The kinetic energy is that of the few grains that roll on the floor (no rolling
+    // resistance: they roll on for ever), which stay awake; the same in both beds to 1e-3.
+    EXPECT_NEAR(es.kinetic(), ea.kinetic(), 1e-3 * ea.kinetic() + 1e-30);
+}
+
+TEST(Sleeping, DroppedGrainWakesItsNeighboursAndBouncesAsOnTheAwakeBed)
+{
+    Simulation<2> sleeping = smallBed();
+    sleeping.setSleeping(sleepingOn());
+    sleeping.run(calmSteps);
+    ASSERT_GT(sleeping.sleepingGrains(), 0.9 * sleeping.particles().size());
+
+    // The top grain of the bed, and a grain dropped onto it from one diameter above.
+    const auto& p = sleeping.particles();
+    std::size_t top = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        top = p.position[i].y() > p.position[top].y() ? i : top;
+    }
+    ASSERT_TRUE(sleeping.asleep(top));
+    Simulation<2> awake = sleeping;
+    awake.setSleeping(SleepSettings{}); // the same state, every grain awake and integrated
+
+    const Vec<2> start = p.position[top] + vec<2>(0.3 * radius, 1.5 * diameter);
+    for (Simulation<2>* sim : {&sleeping, &awake})
+    {
+        sim->addGrain(start, radius, density);
+    }
+    const std::size_t dropped = p.size() - 1;
+    const long wakeUpsBefore = sleeping.wakeUps();
+    bool topWoke = false;
+    double apart = 0.0; // [m] largest distance of the dropped grain between the two runs
+    const long steps = 30000; // 8 ms: fall (2.5 ms), impact, the grain comes to rest
+    for (long s = 0; s < steps; ++s)
+    {
+        sleeping.step();
+        awake.step();
+        topWoke = topWoke || !sleeping.asleep(top);
+        apart = std::max(apart, (sleeping.particles().position[dropped] -
+                                 awake.particles().position[dropped]).norm());
+    }
+    EXPECT_TRUE(topWoke) << "the grain hit should wake";
+    EXPECT_GT(sleeping.wakeUps() - wakeUpsBefore, 1) << "the impact wakes more than the grain hit";
+    // The dropped grain follows the same path as on the awake bed, and every grain ends where it
+    // does there, within 1 % of a diameter (the grains woken by the impact start from rest
+    // instead of their residual micro-motion, and the others keep their place).
+    EXPECT_LT(apart, 0.01 * diameter);
+    EXPECT_LT(maxDistance(sleeping, awake), 0.01 * diameter);
+    std::cout << "dropped grain: apart " << apart / diameter << " d, all grains "
+              << maxDistance(sleeping, awake) / diameter << " d, woken "
+              << sleeping.wakeUps() - wakeUpsBefore << "\n";
+    // Once the impact has died out, the bed falls asleep again.
+    long more = 0;
+    for (; more < 200000 && sleeping.sleepingGrains() < 0.9 * p.size(); more += 1000)
+    {
+        sleeping.run(1000);
+    }
+    EXPECT_GT(sleeping.sleepingGrains(), 0.9 * p.size()) << "the bed falls asleep again";
+    std::cout << "asleep again " << sleeping.sleepingGrains() << " of " << p.size() << " after "
+              << more << " more steps\n";
+}
+
+TEST(Sleeping, BrokenBondWakesItsGrains)
+{
+    // Two grains at rest on the floor, glued by a bond across a small gap. A hook wakes grain a
+    // at one step; at the same step the bond is made to break (strength below its stress) or
+    // kept. Grain b, asleep and touching nothing but the floor, must wake exactly when the bond
+    // breaks: the force tolerance is huge so that no load change can wake it.
+    for (const bool breaks : {true, false})
+    {
+        Simulation<2> sim(box<2>(20 * diameter, 20 * diameter), ContactParameters{});
+        const std::size_t a = sim.addGrain(vec<2>(5 * diameter, radius), radius, density);
+        const std::size_t b =
+            sim.addGrain(vec<2>(6.005 * diameter, radius), radius, density, Group::crust);
+        sim.setBondParameters(BondParameters{});
+        sim.addBond(a, b, 0.1 * radius, 4e4, 4e4);
+        SleepSettings s = sleepingOn();
+        s.forceTolerance = 1e6;
+        s.checkInterval = 10;
+        s.quietChecks = 5;
+        sim.setSleeping(s);
+        sim.setTimeStep(0.2 * sim.criticalTimeStep());
+        long wakeAt = -1;
+        sim.addForceHook(
+            [&](Simulation<2>& m)
+            {
+                if (m.steps() + 1 == wakeAt)
+                {
+                    m.wakeGrain(a);
+                    if (breaks)
+                    {
+                        m.bonds()[0].normalStrength = -1e30; // any stress exceeds it
+                    }
+                }
+            });
+        sim.run(20000);
+        ASSERT_TRUE(sim.asleep(a) && sim.asleep(b));
+        wakeAt = sim.steps() + 2;
+        sim.run(3);
+        EXPECT_FALSE(sim.asleep(a));
+        EXPECT_EQ(sim.bondsBroken(), breaks ? 1u : 0u);
+        EXPECT_EQ(sim.asleep(b), !breaks) << (breaks ? "a broken bond wakes its grains"
+                                                     : "an intact bond keeps b asleep");
+    }
+}
+
+TEST(Sleeping, RestartWakesEveryGrainAndKeepsTheAnswer)
+{
+    Simulation<2> straight = smallBed();
+    straight.setSleeping(sleepingOn());
+    straight.run(calmSteps);
+    ASSERT_GT(straight.sleepingGrains(), 0u);
+
+    const std::string path = ::testing::TempDir() + std::to_string(::getpid()) + "-sleep.dat";
+    straight.refreshNeighbours(); // the writers save a state right after a list build
+    BedFileInfo info;
+    info.nominalDiameter = diameter;
+    info.density = density;
+    writeBed(path, straight, info);
+    EngineSettings<2> settings;
+    settings.stiffnessScale = straight.stiffnessScale();
+    settings.sleeping = sleepingOn();
+    Simulation<2> restarted = readBed<2>(path, ContactParameters{}, settings);
+    std::remove(path.c_str());
+    restarted.setTimeStep(straight.timeStep());
+    EXPECT_EQ(restarted.sleepingGrains(), 0u) << "a restart starts with every grain awake";
+
+    straight.run(calmSteps);
+    restarted.run(calmSteps);
+    EXPECT_GT(restarted.sleepingGrains(), 0.9 * restarted.particles().size());
+    EXPECT_LT(maxDistance(straight, restarted), 1e-5 * diameter);
+}
+
+namespace
+{
+class NoExchange final : public GhostExchange<2>
+{
+public:
+    void redistribute(Simulation<2>&) override {}
+    void afterBuild(Simulation<2>&) override {}
+    void updateGhosts(Simulation<2>&) override {}
+    void returnGhostForces(Simulation<2>&) override {}
+    bool anyRank(bool flag) override { return flag; }
+};
+} // namespace
+
+TEST(Sleeping, IsRefusedWithADecompositionAndChecksItsSettings)
+{
+    NoExchange exchange;
+    Simulation<2> sim(box<2>(10 * diameter, 10 * diameter), ContactParameters{});
+    sim.setSleeping(sleepingOn());
+    try
+    {
+        sim.setExchange(&exchange);
+        FAIL() << "a decomposition with sleeping grains must be refused";
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_EQ(e.key(), "numerics/sleeping");
+    }
+    sim.setSleeping(SleepSettings{});
+    sim.setExchange(&exchange);
+    EXPECT_THROW(sim.setSleeping(sleepingOn()), InputError);
+    sim.setExchange(nullptr);
+
+    SleepSettings bad = sleepingOn();
+    bad.speed = -1e-5;
+    try
+    {
+        sim.setSleeping(bad);
+        FAIL() << "a negative sleeping speed must be refused";
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_EQ(e.key(), "numerics/sleepingCoeffs/speed");
+    }
+    bad = sleepingOn();
+    bad.quietChecks = 0;
+    EXPECT_THROW(sim.setSleeping(bad), InputError);
+}
