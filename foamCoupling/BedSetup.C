@@ -37,6 +37,7 @@ template <int D> dem::EngineSettings<D> engineSettings(const CaseSettings& s)
     dem::EngineSettings<D> e;
     e.stiffnessScale = s.numerics.stiffnessScale;
     e.skin = s.skinLength();
+    e.sleeping = s.numerics.sleeping;
     return e;
 }
 

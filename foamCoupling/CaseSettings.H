@@ -18,7 +18,9 @@
 //   coupling { mode prescribed|oneWay|twoWay; }   the other keys only with oneWay/twoWay:
 //            { interval; spinUpTime; initialFlow logLaw|fields|spinUp; channelHeight; }
 //                                                        DEM steps, s, -, [d] above the zero plane
-//   numerics { stiffnessScale; timeStepFactor; skin; }                          -, -, [d]
+//   numerics { stiffnessScale; timeStepFactor; skin; sleeping;                 -, -, [d], on/off
+//              sleepingCoeffs { speed; forceTolerance; checkInterval; quietChecks; } }
+//              (sleepingCoeffs required when sleeping is on)     [m/s], [m g], [steps], -
 #pragma once
 
 #include "Bed.H"
@@ -82,6 +84,7 @@ struct NumericsSettings
     double stiffnessScale = 1.0; // [-] kn and ks multiplied by this (a speed knob)
     double timeStepFactor = 0.2; // [-] DEM time step as a fraction of the stable limit
     double skin = 0.1;           // [d] Verlet skin, in smallest grain diameters
+    dem::SleepSettings sleeping; // numerics/sleeping and numerics/sleepingCoeffs (off by default)
 };
 
 struct CaseSettings

@@ -54,7 +54,8 @@ const Keys fluidKeys{"density", "kinematicViscosity"};
 const Keys windKeys{"uStar",          "kappa",     "roughness",
                     "zeroPlaneDepth", "dragModel", "exposureInterval"};
 const Keys couplingKeys{"mode", "interval", "spinUpTime", "initialFlow", "channelHeight"};
-const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin"};
+const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin", "sleeping", "sleepingCoeffs"};
+const Keys sleepingKeys{"speed", "forceTolerance", "checkInterval", "quietChecks"};
 const Keys topKeys{"dimension", "particles", "contact",  "crust",   "bed",
                    "fluid",     "wind",      "coupling", "numerics"};
 // Keys that OpenFOAM itself may leave in a dictionary read from a file.
@@ -165,10 +166,13 @@ std::string reason(const dem::InputError& error)
 class Section
 {
 public:
-    Section(const Foam::dictionary& dict, const Keys& keys, const Keys& ignored = {})
-        : dict_(dict), keys_(keys)
+    // path: how the messages name a sub-dictionary deeper than the first level
+    // ("numerics/sleepingCoeffs"); by default its own name.
+    Section(const Foam::dictionary& dict, const Keys& keys, const Keys& ignored = {},
+            const std::string& path = "")
+        : dict_(dict), keys_(keys), path_(path)
     {
-        if (&dict.topDict() != &dict)
+        if (path_.empty() && &dict.topDict() != &dict)
         {
             path_ = dict.dictName();
         }
@@ -572,6 +576,18 @@ NumericsSettings readNumericsSettings(const Foam::dictionary& numerics)
     n.stiffnessScale = s.number("stiffnessScale");
     n.timeStepFactor = s.number("timeStepFactor");
     n.skin = s.number("skin");
+    n.sleeping.enabled = s.flag("sleeping");
+    // The coefficients are needed when sleeping is on, and checked whenever they are given.
+    if (n.sleeping.enabled || numerics.findDict("sleepingCoeffs", Foam::keyType::LITERAL))
+    {
+        const Section c(s.dict("sleepingCoeffs", sleepingKeys), sleepingKeys, {},
+                        s.qualified("sleepingCoeffs"));
+        n.sleeping.speed = c.number("speed");
+        n.sleeping.forceTolerance = c.number("forceTolerance");
+        n.sleeping.checkInterval = static_cast<int>(c.integer("checkInterval", 1, 1000000000));
+        n.sleeping.quietChecks = static_cast<int>(c.integer("quietChecks", 1, 1000000000));
+        c.check([&] { n.sleeping.validate(); });
+    }
     s.check(
         [&]
         {

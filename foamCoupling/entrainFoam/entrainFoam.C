@@ -154,8 +154,14 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
          << format(f.wallTime, 3).c_str() << " s ("
          << format((sim.steps() - firstStep) / f.wallTime, 3).c_str() << " steps/s, "
          << format((sim.steps() - firstStep) * double(bed.grains) / f.wallTime, 3).c_str()
-         << " particle-steps/s)" << endl
-         << "Wrote " << out.c_str() << "/takeoff.csv and summary.json" << endl;
+         << " particle-steps/s)" << endl;
+    if (sim.sleeping().enabled)
+    {
+        Info << "Sleeping grains: " << sim.sleepingGrains() << " of " << sim.ownedGrains()
+             << " asleep at the end; " << sim.fallsAsleep() << " fell asleep, " << sim.wakeUps()
+             << " woke up" << endl;
+    }
+    Info << "Wrote " << out.c_str() << "/takeoff.csv and summary.json" << endl;
 }
 
 } // namespace

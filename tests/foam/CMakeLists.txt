@@ -50,6 +50,7 @@ set_tests_properties(foam.errors.makeBed PROPERTIES
 set(_errorsDictionary
     missingKey misspeltKey misspeltModel wrongType negativeStiffness zeroStiffness
     negativeDensity zeroDiameter dampingRatioOne negativeFriction timeStepAboveLimit
+    sleepingNegativeSpeed sleepingNotASwitch
     settleTimeStepAboveLimit crustTooThick notANumber infinity emptyBed corruptedBed otherDiameter)
 set(_errorsEntrainFoamOnly missingBed endTimeZero endTimeNegative stopAfterNegative twoWay
     coupledNoMesh)
