@@ -216,6 +216,8 @@ TEST(Sleeping, RestartWakesEveryGrainAndKeepsTheAnswer)
     restarted.run(calmSteps);
     EXPECT_GT(restarted.sleepingGrains(), 0.9 * restarted.particles().size());
     EXPECT_LT(maxDistance(straight, restarted), 1e-5 * diameter);
+    std::cout << "restarted run: max distance " << maxDistance(straight, restarted) / diameter
+              << " d\n";
 }
 
 namespace
