@@ -423,70 +423,59 @@ template <int D> void Simulation<D>::checkFinite() const
 
 template <int D> void Simulation<D>::halfKickAndDrift()
 {
-    auto& p = particles_;
-    const double h = 0.5 * dt_;
-    double maxMove2 = maxDisplacement2_;
-    auto advance = [&](std::size_t i)
-    {
-        p.velocity[i] += h * p.inverseMass[i] * p.force[i];
-        p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
-        p.position[i] += dt_ * p.velocity[i];
-        const double move2 = (p.position[i] - positionAtBuild_[i]).squaredNorm();
-        if (!(move2 <= maxMove2)) // also true for NaN, which then forces the check at rebuild
-        {
-            maxMove2 = move2;
-        }
-    };
     if (settings_.sleeping.enabled && !sleepListsValid_)
     {
         refreshSleepLists();
     }
     if (!sleepers_.empty()) // sleeping grains keep their place
     {
-        for (const int i : awake_)
-        {
-            advance(i);
-        }
+        integrate<true, true>(awake_.data(), awake_.size());
     }
     else
     {
-        const std::size_t owned = ownedGrains();
-        for (std::size_t i = 0; i < owned; ++i)
-        {
-            advance(i);
-        }
+        integrate<false, true>(nullptr, ownedGrains());
     }
-    maxDisplacement2_ = maxMove2;
 }
 
 template <int D> void Simulation<D>::halfKick()
 {
-    auto& p = particles_;
-    const double h = 0.5 * dt_;
-    auto kick = [&](std::size_t i)
-    {
-        p.velocity[i] += h * p.inverseMass[i] * p.force[i];
-        p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
-    };
     if (settings_.sleeping.enabled && !sleepListsValid_)
     {
         refreshSleepLists();
     }
     if (!sleepers_.empty())
     {
-        for (const int i : awake_)
-        {
-            kick(i);
-        }
+        integrate<true, false>(awake_.data(), awake_.size());
     }
     else
     {
-        const std::size_t owned = ownedGrains();
-        for (std::size_t i = 0; i < owned; ++i)
+        integrate<false, false>(nullptr, ownedGrains());
+    }
+}
+
+template <int D>
+template <bool Listed, bool Drift>
+void Simulation<D>::integrate(const int* grains, std::size_t count)
+{
+    auto& p = particles_;
+    const double h = 0.5 * dt_;
+    double maxMove2 = maxDisplacement2_;
+    for (std::size_t k = 0; k < count; ++k)
+    {
+        const std::size_t i = Listed ? static_cast<std::size_t>(grains[k]) : k;
+        p.velocity[i] += h * p.inverseMass[i] * p.force[i];
+        p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
+        if constexpr (Drift)
         {
-            kick(i);
+            p.position[i] += dt_ * p.velocity[i];
+            const double move2 = (p.position[i] - positionAtBuild_[i]).squaredNorm();
+            if (!(move2 <= maxMove2)) // also true for NaN, which then forces the check at rebuild
+            {
+                maxMove2 = move2;
+            }
         }
     }
+    maxDisplacement2_ = maxMove2;
 }
 
 template <int D> void Simulation<D>::computeForces(bool advanceHistory)
@@ -586,12 +575,15 @@ void Simulation<D>::pairForces(double historyDt)
     std::uint8_t* wake = wakeRequest_.data();
     const double wakeSpeed2 = settings_.sleeping.speed * settings_.sleeping.speed;
 
-    auto row = [&](int i)
+    // Sleeping: only the rows that hold a pair with an awake grain.
+    const int rows = Sleeping ? static_cast<int>(activeRows_.size()) : n;
+    for (int row = 0; row < rows; ++row)
     {
+        const int i = Sleeping ? activeRows_[row] : row;
         const int begin = list.offset[i], end = list.offset[i + 1];
         if (begin == end)
         {
-            return;
+            continue;
         }
         [[maybe_unused]] const bool iAsleep = Sleeping && asleep[i];
         const VecD xi = x[i];
@@ -655,26 +647,13 @@ void Simulation<D>::pairForces(double historyDt)
         }
         f[i] += fi;
         t[i] += ti;
-    };
-    if constexpr (Sleeping)
-    {
-        for (const int i : activeRows_)
-        {
-            row(i);
-        }
-    }
-    else
-    {
-        for (int i = 0; i < n; ++i)
-        {
-            row(i);
-        }
     }
 }
 
 template <int D>
 void Simulation<D>::wallContact(int i, int wall, const VecD& velocity, const SpinD& spin,
-                                VecD& shear, double historyDt, VecD& force, SpinD& torque) const
+                                VecD& shear, double historyDt, const WallDamping& damping,
+                                VecD& force, SpinD& torque) const
 {
     const auto& p = particles_;
     const double y = p.position[i][verticalAxis];
@@ -690,8 +669,7 @@ void Simulation<D>::wallContact(int i, int wall, const VecD& velocity, const Spi
     VecD nrm = VecD::Zero(); // from the wall into the box
     nrm[verticalAxis] = wall == 0 ? 1.0 : -1.0;
     const double sqrtMass = std::sqrt(p.mass[i]); // the wall does not move
-    const double dampN = 2.0 * contact_.normalDampingRatio * std::sqrt(kn_) * sqrtMass;
-    const double dampS = 2.0 * contact_.tangentialDampingRatio * std::sqrt(ks_) * sqrtMass;
+    const double dampN = damping.normal * sqrtMass, dampS = damping.tangential * sqrtMass;
     const VecD vRel = velocity - Space<D>::spinCross(ri * spin, nrm);
     const double vn = vRel.dot(nrm);
     const VecD vt = vRel - vn * nrm;
@@ -707,18 +685,26 @@ template <int D> void Simulation<D>::wallForces(double historyDt)
     auto& p = particles_;
     const int walls = box_.topWall ? 2 : 1;
     const bool anyAsleep = !sleepers_.empty();
+    const WallDamping damping = wallDamping();
+    const double height = box_.length[verticalAxis];
     for (const int i : wallCandidates_)
     {
         if (anyAsleep && asleep_[i])
         {
             continue; // in restForce_
         }
+        const double y = p.position[i][verticalAxis], ri = p.radius[i];
         for (int wall = 0; wall < walls; ++wall)
         {
+            if ((wall == 0 ? ri - y : ri - (height - y)) <= 0.0) // the common case: no contact
+            {
+                wallShear_[wall][i].setZero();
+                continue;
+            }
             VecD force;
             SpinD torque;
             wallContact(i, wall, p.velocity[i], p.angularVelocity[i], wallShear_[wall][i],
-                        historyDt, force, torque);
+                        historyDt, damping, force, torque);
             p.force[i] += force;
             p.torque[i] += torque;
         }

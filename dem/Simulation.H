@@ -268,8 +268,18 @@ private:
     template <bool Sleeping> void pairForces(double historyDt);
     void wallForces(double historyDt);
     // The force and torque of grain i's contact with a wall at the given velocity and spin.
+    struct WallDamping
+    {
+        double normal, tangential; // [N s/m per sqrt(kg)] 2 beta sqrt(k)
+    };
+    WallDamping wallDamping() const
+    {
+        return {2.0 * contact_.normalDampingRatio * std::sqrt(kn_),
+                2.0 * contact_.tangentialDampingRatio * std::sqrt(ks_)};
+    }
     void wallContact(int i, int wall, const VecD& velocity, const SpinD& spin, VecD& shear,
-                     double historyDt, VecD& force, SpinD& torque) const;
+                     double historyDt, const WallDamping& damping, VecD& force,
+                     SpinD& torque) const;
     // Sleeping: the transitions, the lists of awake grains and active rows, the loads of pairs and
     // bonds between grains at rest (zero velocity: springs only).
     void fallAsleep();
@@ -281,6 +291,8 @@ private:
     void bondForces(double historyDt);
     void halfKickAndDrift();
     void halfKick();
+    // The half kick (and drift) of the listed grains, or of grains 0 .. count-1.
+    template <bool Listed, bool Drift> void integrate(const int* grains, std::size_t count);
     void checkTimeStep() const;
     void checkFinite() const;
 };

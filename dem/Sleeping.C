@@ -183,8 +183,8 @@ template <int D> void Simulation<D>::fallAsleep()
         {
             VecD spring = wallShear_[wall][i], force;
             SpinD torque;
-            wallContact(i, wall, VecD(VecD::Zero()), Space<D>::zeroSpin(), spring, 0.0, force,
-                        torque);
+            wallContact(i, wall, VecD(VecD::Zero()), Space<D>::zeroSpin(), spring, 0.0,
+                        wallDamping(), force, torque);
             restForce_[i] += force;
             restTorque_[i] += torque;
         }
