@@ -123,9 +123,14 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim, const std::vector<b
     }
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        if (!feelsWind(i, entrained) || (sleeping && sim.asleep(i)))
+        if (!feelsWind(i, entrained))
         {
-            continue; // a sleeping grain keeps its drag: the same wind at the same place
+            continue;
+        }
+        if (sleeping && sim.asleep(i))
+        {
+            total_ += lastDrag_[i]; // it keeps its drag: the same wind at the same place
+            continue;
         }
         Vec<D> slip = -p.velocity[i];
         slip[0] += wind_.velocity(p.position[i][verticalAxis]);
@@ -133,6 +138,10 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim, const std::vector<b
                                      fluid_.kinematicViscosity, slip);
         p.force[i] += f;
         total_ += f;
+        if (sleeping)
+        {
+            lastDrag_[i] = f;
+        }
     }
 }
 
