@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <unordered_map>
@@ -163,42 +164,45 @@ template <int D> void Simulation<D>::growSleepState()
     const std::size_t n = particles_.size();
     if (n < asleep_.size())
     {
-        wakeAll();
+        wakeAll(); // grains were removed: the indices changed
         return;
     }
-    asleep_.resize(n, 0);
-    wakeRequest_.resize(n, 0);
-    changing_.resize(n, 0);
+    for (auto* flags : {&asleep_, &wakeRequest_, &changing_})
+    {
+        flags->resize(n, 0);
+    }
     quiet_.resize(n, 0);
-    checkForce_.resize(n, VecD::Zero());
-    restForce_.resize(n, VecD::Zero());
-    restTorque_.resize(n, Space<D>::zeroSpin());
-    sleepForce_.resize(n, VecD::Zero());
-    sleepTorque_.resize(n, Space<D>::zeroSpin());
-    hookForce_.resize(n, VecD::Zero());
-    hookTorque_.resize(n, Space<D>::zeroSpin());
+    for (auto* forces : {&checkForce_, &restForce_, &sleepForce_, &hookForce_})
+    {
+        forces->resize(n, VecD::Zero());
+    }
+    for (auto* torques : {&restTorque_, &sleepTorque_, &hookTorque_})
+    {
+        torques->resize(n, Space<D>::zeroSpin());
+    }
     sleepListsValid_ = false;
 }
 
 template <int D> void Simulation<D>::wakeAll()
 {
-    const std::size_t n = particles_.size();
     wakeUps_ += static_cast<long>(sleepers_.size());
-    asleep_.assign(n, 0);
-    wakeRequest_.assign(n, 0);
-    changing_.assign(n, 0);
-    quiet_.assign(n, 0);
-    checkForce_.assign(n, VecD::Zero());
-    restForce_.assign(n, VecD::Zero());
-    restTorque_.assign(n, Space<D>::zeroSpin());
-    sleepForce_.assign(n, VecD::Zero());
-    sleepTorque_.assign(n, Space<D>::zeroSpin());
-    hookForce_.assign(n, VecD::Zero());
-    hookTorque_.assign(n, Space<D>::zeroSpin());
+    for (auto* flags : {&asleep_, &wakeRequest_, &changing_})
+    {
+        flags->clear();
+    }
+    quiet_.clear();
+    for (auto* forces : {&checkForce_, &restForce_, &sleepForce_, &hookForce_})
+    {
+        forces->clear();
+    }
+    for (auto* torques : {&restTorque_, &sleepTorque_, &hookTorque_})
+    {
+        torques->clear();
+    }
     sleepers_.clear();
     borderSleepers_.clear();
     wakeList_.clear();
-    sleepListsValid_ = false;
+    growSleepState();
 }
 
 template <int D> void Simulation<D>::setBondParameters(const BondParameters& b)
