@@ -197,11 +197,8 @@ template <int D> int run(const Options& o, std::istringstream& in, const double 
         sim.run(o.steps);
         walls.push_back(
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-        if (o.windows > 1)
-        {
-            std::cout << "window=" << w + 1 << " asleep=" << double(sim.sleepingGrains()) / n
-                      << " windowRate=" << n * o.steps / walls.back() << "\n";
-        }
+        std::cout << "window=" << w + 1 << " asleep=" << double(sim.sleepingGrains()) / n
+                  << " windowRate=" << n * o.steps / walls.back() << "\n";
     }
     std::vector<double> sorted = walls;
     std::sort(sorted.begin(), sorted.end());
