@@ -527,8 +527,8 @@ template <int D> void Simulation<D>::computeForces(bool advanceHistory)
     }
     // Before a sleep check the hooks' share of the force is kept: a grain that falls asleep
     // keeps it as a constant load (the hooks skip sleeping grains).
-    const bool beforeCheck = settings_.sleeping.enabled &&
-                             (steps_ + 1) % settings_.sleeping.checkInterval == 0 && advanceHistory;
+    const bool beforeCheck =
+        settings_.sleeping.enabled && (steps_ + 1) % settings_.sleeping.checkInterval == 0;
     if (beforeCheck)
     {
         for (const int i : awake_)
