@@ -94,9 +94,23 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
     auto& p = sim.particles();
     if (lastUpdate_ < 0 || sim.steps() - lastUpdate_ >= interval_)
     {
-        // Owned grains and ghosts: a ghost can hide the edge of an owned grain.
-        map_.compute(p, p.exposure);
-        lastUpdate_ = sim.steps();
+        updateExposure(sim);
+    }
+    const bool sleeping = sim.sleeping().enabled;
+    if (sleeping)
+    {
+        lastDrag_.resize(p.size(), Vec<D>::Zero());
+        if (appliedUStar_ != wind_.uStar && !useFluid_)
+        {
+            for (std::size_t i = 0; i < sim.ownedGrains(); ++i) // the kept drag is the old wind's
+            {
+                if (sim.asleep(i) && feelsWind(p, i))
+                {
+                    sim.wakeGrain(i);
+                }
+            }
+        }
+        appliedUStar_ = wind_.uStar;
     }
     total_.setZero();
     if (!useFluid_ && wind_.uStar <= 0.0)
@@ -104,10 +118,22 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
         return;
     }
     const double dt = sim.timeStep();
+    // [N/kg] the wake tolerance of the force per unit mass (forceTolerance is in weights)
+    const double g = sleeping ? sim.sleeping().forceTolerance * sim.gravity().norm() : 0.0;
     for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
     {
         if (!feelsWind(p, i))
         {
+            if (sleeping)
+            {
+                lastDrag_[i].setZero();
+            }
+            continue;
+        }
+        const bool asleep = sleeping && sim.asleep(i);
+        if (asleep && !useFluid_)
+        {
+            total_ += lastDrag_[i]; // it keeps its drag: the same wind at the same place
             continue;
         }
         Vec<D> slip = -p.velocity[i];
@@ -121,11 +147,55 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
         }
         const Vec<D> f = drag::force(p.mass[i], 2.0 * p.radius[i], relaxationTime(p, i),
                                      fluid_.kinematicViscosity, slip);
+        if (asleep)
+        {
+            // Coupled: the grain keeps its drag (the engine holds it) and the flow gives it that
+            // impulse, until the flow's drag differs from it by more than the tolerance.
+            const double tolerance = g * p.mass[i];
+            if ((f - lastDrag_[i]).squaredNorm() > tolerance * tolerance)
+            {
+                sim.wakeGrain(i);
+            }
+            total_ += lastDrag_[i];
+            p.dragImpulse[i] += lastDrag_[i] * dt;
+            continue;
+        }
+        if (sleeping)
+        {
+            lastDrag_[i] = f;
+        }
         p.force[i] += f;
         total_ += f;
         if (useFluid_)
         {
             p.dragImpulse[i] += f * dt;
+        }
+    }
+}
+
+template <int D> void WindDrag<D>::updateExposure(Simulation<D>& sim)
+{
+    auto& p = sim.particles();
+    lastUpdate_ = sim.steps();
+    // Owned grains and ghosts: a ghost can hide the edge of an owned grain.
+    if (!sim.sleeping().enabled)
+    {
+        map_.compute(p, p.exposure);
+        return;
+    }
+    const bool allAsleep = sim.sleepingGrains() == sim.ownedGrains();
+    if (allAsleep && mapOfSleepingBed_)
+    {
+        return; // nothing moved since the last map
+    }
+    const std::vector<double> before = p.exposure;
+    map_.compute(p, p.exposure);
+    mapOfSleepingBed_ = allAsleep;
+    for (std::size_t i = 0; i < sim.ownedGrains() && i < before.size(); ++i)
+    {
+        if (sim.asleep(i) && (before[i] > 0.0) != (p.exposure[i] > 0.0))
+        {
+            sim.wakeGrain(i); // it starts or stops feeling the wind
         }
     }
 }

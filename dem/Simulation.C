@@ -5,12 +5,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <sstream>
 #include <unordered_map>
 
 namespace dem
 {
+
+void SleepSettings::validate() const
+{
+    requirePositive("numerics/sleepingCoeffs/speed", speed);
+    requirePositive("numerics/sleepingCoeffs/forceTolerance", forceTolerance);
+    requireInRange("numerics/sleepingCoeffs/checkInterval", checkInterval, 1, 1e9);
+    requireInRange("numerics/sleepingCoeffs/quietChecks", quietChecks, 1, 1e9);
+}
 
 template <int D>
 Simulation<D>::Simulation(const Box<D>& box, const ContactParameters& contact,
@@ -19,6 +28,10 @@ Simulation<D>::Simulation(const Box<D>& box, const ContactParameters& contact,
 {
     contact_.validate();
     requirePositive("numerics/stiffnessScale", settings_.stiffnessScale);
+    if (settings_.sleeping.enabled)
+    {
+        settings_.sleeping.validate();
+    }
     for (int a = 0; a < D; ++a)
     {
         requirePositive("domain/length", box_.length[a]);
@@ -81,6 +94,7 @@ template <int D> void Simulation<D>::removeGrains(const std::vector<bool>& remov
     particles_.removeIf(remove);
     forcesValid_ = false;
     timeStepChecked_ = false;
+    wakeAll();
 }
 
 template <int D> void Simulation<D>::setStiffnessScale(double scale)
@@ -104,6 +118,7 @@ template <int D> void Simulation<D>::setStiffnessScale(double scale)
     forcesValid_ = false;
     timeStepChecked_ = false;
     dt_ = 0.0;
+    wakeAll();
 }
 
 template <int D> void Simulation<D>::fixGrain(std::size_t i)
@@ -112,6 +127,84 @@ template <int D> void Simulation<D>::fixGrain(std::size_t i)
     particles_.inverseInertia[i] = 0.0;
     particles_.velocity[i].setZero();
     particles_.angularVelocity[i] = Space<D>::zeroSpin();
+    wakeAll();
+}
+
+template <int D> void Simulation<D>::setExchange(GhostExchange<D>* exchange)
+{
+    if (exchange && settings_.sleeping.enabled)
+    {
+        throw InputError("numerics/sleeping",
+                         "sleeping grains do not work with a domain decomposition over MPI ranks "
+                         "(docs/numerics.md); switch numerics/sleeping off or run on one rank");
+    }
+    // The next step starts with a rebuild; forces that were valid stay valid (those of the owned
+    // grains are their whole forces), so that a decomposed run starts as the serial one would.
+    exchange_ = exchange;
+    rebuildDue_ = true;
+}
+
+template <int D> void Simulation<D>::setSleeping(const SleepSettings& sleeping)
+{
+    if (sleeping.enabled)
+    {
+        sleeping.validate();
+        if (exchange_)
+        {
+            throw InputError("numerics/sleeping",
+                             "sleeping grains do not work with a domain decomposition over MPI "
+                             "ranks (docs/numerics.md); switch numerics/sleeping off or run on "
+                             "one rank");
+        }
+    }
+    settings_.sleeping = sleeping;
+    wakeAll();
+}
+
+template <int D> void Simulation<D>::growSleepState()
+{
+    const std::size_t n = particles_.size();
+    if (n < asleep_.size())
+    {
+        wakeAll(); // grains were removed: the indices changed
+        return;
+    }
+    for (auto* flags : {&asleep_, &wakeRequest_, &changing_})
+    {
+        flags->resize(n, 0);
+    }
+    quiet_.resize(n, 0);
+    for (auto* forces : {&checkForce_, &restForce_, &sleepForce_, &hookForce_})
+    {
+        forces->resize(n, VecD::Zero());
+    }
+    for (auto* torques : {&restTorque_, &sleepTorque_, &hookTorque_})
+    {
+        torques->resize(n, Space<D>::zeroSpin());
+    }
+    sleepListsValid_ = false;
+}
+
+template <int D> void Simulation<D>::wakeAll()
+{
+    wakeUps_ += static_cast<long>(sleepers_.size());
+    for (auto* flags : {&asleep_, &wakeRequest_, &changing_})
+    {
+        flags->clear();
+    }
+    quiet_.clear();
+    for (auto* forces : {&checkForce_, &restForce_, &sleepForce_, &hookForce_})
+    {
+        forces->clear();
+    }
+    for (auto* torques : {&restTorque_, &sleepTorque_, &hookTorque_})
+    {
+        torques->clear();
+    }
+    sleepers_.clear();
+    borderSleepers_.clear();
+    wakeList_.clear();
+    growSleepState();
 }
 
 template <int D> void Simulation<D>::setBondParameters(const BondParameters& b)
@@ -191,6 +284,7 @@ template <int D> void Simulation<D>::restoreState(const std::vector<ContactRecor
         }
     }
     forcesValid_ = true; // the loaded forces are those of this state
+    wakeAll();           // a restart starts with every grain awake (docs/numerics.md)
 }
 
 template <int D> double Simulation<D>::criticalTimeStep() const
@@ -290,6 +384,7 @@ template <int D> void Simulation<D>::rebuild()
     }
     positionAtBuild_ = p.position;
     rebuildDue_ = false;
+    sleepListsValid_ = false; // the rows of the list changed
     // Grains that can touch a wall before the next rebuild (they move less than half the skin).
     const double height = box_.length[verticalAxis];
     wallCandidates_.clear();
@@ -335,34 +430,59 @@ template <int D> void Simulation<D>::checkFinite() const
 
 template <int D> void Simulation<D>::halfKickAndDrift()
 {
-    auto& p = particles_;
-    const double h = 0.5 * dt_;
-    double maxMove2 = maxDisplacement2_;
-    const std::size_t owned = ownedGrains();
-    for (std::size_t i = 0; i < owned; ++i)
+    if (settings_.sleeping.enabled && !sleepListsValid_)
     {
-        p.velocity[i] += h * p.inverseMass[i] * p.force[i];
-        p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
-        p.position[i] += dt_ * p.velocity[i];
-        const double move2 = (p.position[i] - positionAtBuild_[i]).squaredNorm();
-        if (!(move2 <= maxMove2)) // also true for NaN, which then forces the check at rebuild
-        {
-            maxMove2 = move2;
-        }
+        refreshSleepLists();
     }
-    maxDisplacement2_ = maxMove2;
+    if (!sleepers_.empty()) // sleeping grains keep their place
+    {
+        integrate<true, true>(awake_.data(), awake_.size());
+    }
+    else
+    {
+        integrate<false, true>(nullptr, ownedGrains());
+    }
 }
 
 template <int D> void Simulation<D>::halfKick()
 {
+    if (settings_.sleeping.enabled && !sleepListsValid_)
+    {
+        refreshSleepLists();
+    }
+    if (!sleepers_.empty())
+    {
+        integrate<true, false>(awake_.data(), awake_.size());
+    }
+    else
+    {
+        integrate<false, false>(nullptr, ownedGrains());
+    }
+}
+
+template <int D>
+template <bool Listed, bool Drift>
+void Simulation<D>::integrate(const int* grains, std::size_t count)
+{
     auto& p = particles_;
     const double h = 0.5 * dt_;
-    const std::size_t owned = ownedGrains();
-    for (std::size_t i = 0; i < owned; ++i)
+    double maxMove2 = maxDisplacement2_;
+    for (std::size_t k = 0; k < count; ++k)
     {
+        const std::size_t i = Listed ? static_cast<std::size_t>(grains[k]) : k;
         p.velocity[i] += h * p.inverseMass[i] * p.force[i];
         p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
+        if constexpr (Drift)
+        {
+            p.position[i] += dt_ * p.velocity[i];
+            const double move2 = (p.position[i] - positionAtBuild_[i]).squaredNorm();
+            if (!(move2 <= maxMove2)) // also true for NaN, which then forces the check at rebuild
+            {
+                maxMove2 = move2;
+            }
+        }
     }
+    maxDisplacement2_ = maxMove2;
 }
 
 template <int D> void Simulation<D>::computeForces(bool advanceHistory)
@@ -371,26 +491,77 @@ template <int D> void Simulation<D>::computeForces(bool advanceHistory)
     auto& p = particles_;
     const VecD g = settings_.gravity;
     const std::size_t owned = ownedGrains();
-    for (std::size_t i = 0; i < p.size(); ++i)
+    if (settings_.sleeping.enabled && !sleepListsValid_)
     {
-        p.force[i] = i < owned ? VecD(p.mass[i] * g) : VecD(VecD::Zero()); // ghosts: pairs only
-        p.torque[i] = Space<D>::zeroSpin();
+        refreshSleepLists();
     }
-    pairForces(historyDt);
+    const bool anyAsleep = !sleepers_.empty();
+    if (anyAsleep)
+    {
+        // A sleeping grain with an awake partner starts from its constant loads, and the pairs
+        // and bonds with awake grains add the rest; the force of one without any is its
+        // constant load already.
+        for (const int i : awake_)
+        {
+            p.force[i] = p.mass[i] * g;
+            p.torque[i] = Space<D>::zeroSpin();
+        }
+        for (const int i : borderSleepers_)
+        {
+            p.force[i] = restForce_[i];
+            p.torque[i] = restTorque_[i];
+        }
+        pairForces<true>(historyDt);
+    }
+    else
+    {
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            p.force[i] = i < owned ? VecD(p.mass[i] * g) : VecD(VecD::Zero()); // ghosts: pairs
+            p.torque[i] = Space<D>::zeroSpin();
+        }
+        pairForces<false>(historyDt);
+    }
     wallForces(historyDt);
     bondForces(historyDt);
     if (exchange_)
     {
         exchange_->returnGhostForces(*this); // before the hooks: they act on owned grains
     }
+    // Before a sleep check the hooks' share of the force is kept: a grain that falls asleep
+    // keeps it as a constant load (the hooks skip sleeping grains).
+    const bool beforeCheck =
+        settings_.sleeping.enabled && (steps_ + 1) % settings_.sleeping.checkInterval == 0;
+    if (beforeCheck)
+    {
+        for (const int i : awake_)
+        {
+            hookForce_[i] = p.force[i];
+            hookTorque_[i] = p.torque[i];
+        }
+    }
     for (auto& hook : hooks_)
     {
         hook(*this);
     }
+    if (beforeCheck)
+    {
+        for (const int i : awake_)
+        {
+            hookForce_[i] = p.force[i] - hookForce_[i];
+            hookTorque_[i] = p.torque[i] - hookTorque_[i];
+        }
+    }
+    if (anyAsleep)
+    {
+        updateSleepers();
+    }
     forcesValid_ = true;
 }
 
-template <int D> void Simulation<D>::pairForces(double historyDt)
+template <int D>
+template <bool Sleeping>
+void Simulation<D>::pairForces(double historyDt)
 {
     auto& p = particles_;
     auto& list = list_;
@@ -407,14 +578,21 @@ template <int D> void Simulation<D>::pairForces(double historyDt)
     const double* r = p.radius.data();
     VecD* f = p.force.data();
     SpinD* t = p.torque.data();
+    const std::uint8_t* asleep = asleep_.data();
+    std::uint8_t* wake = wakeRequest_.data();
+    const double wakeSpeed2 = settings_.sleeping.speed * settings_.sleeping.speed;
 
-    for (int i = 0; i < n; ++i)
+    // Sleeping: only the rows that hold a pair with an awake grain.
+    const int rows = Sleeping ? static_cast<int>(activeRows_.size()) : n;
+    for (int row = 0; row < rows; ++row)
     {
+        const int i = Sleeping ? activeRows_[row] : row;
         const int begin = list.offset[i], end = list.offset[i + 1];
         if (begin == end)
         {
             continue;
         }
+        [[maybe_unused]] const bool iAsleep = Sleeping && asleep[i];
         const VecD xi = x[i];
         const VecD vi = v[i];
         const SpinD wi = w[i];
@@ -424,6 +602,13 @@ template <int D> void Simulation<D>::pairForces(double historyDt)
         for (int k = begin; k < end; ++k)
         {
             const int j = list.partner[k];
+            if constexpr (Sleeping)
+            {
+                if (iAsleep && asleep[j])
+                {
+                    continue; // both at rest: a constant load, kept in restForce_
+                }
+            }
             const VecD d = xi - x[j] - list.shift[list.image[k]];
             const double reach = ri + r[j];
             const double d2 = d.squaredNorm();
@@ -434,6 +619,18 @@ template <int D> void Simulation<D>::pairForces(double historyDt)
                     list.shear[k].setZero();
                 }
                 continue;
+            }
+            if constexpr (Sleeping)
+            {
+                // A touching awake grain faster than the sleeping speed wakes its partner.
+                if (iAsleep && v[j].squaredNorm() > wakeSpeed2)
+                {
+                    wake[i] = 1;
+                }
+                else if (asleep[j] && vi.squaredNorm() > wakeSpeed2)
+                {
+                    wake[j] = 1;
+                }
             }
             const double inverseDistance = 1.0 / std::sqrt(d2);
             const VecD nrm = d * inverseDistance; // from j to i
@@ -460,41 +657,63 @@ template <int D> void Simulation<D>::pairForces(double historyDt)
     }
 }
 
+template <int D>
+void Simulation<D>::wallContact(int i, int wall, const VecD& velocity, const SpinD& spin,
+                                VecD& shear, double historyDt, const WallDamping& damping,
+                                VecD& force, SpinD& torque) const
+{
+    const auto& p = particles_;
+    const double y = p.position[i][verticalAxis];
+    const double ri = p.radius[i];
+    const double overlap = wall == 0 ? ri - y : ri - (box_.length[verticalAxis] - y);
+    force = VecD::Zero();
+    torque = Space<D>::zeroSpin();
+    if (overlap <= 0.0)
+    {
+        shear.setZero();
+        return;
+    }
+    VecD nrm = VecD::Zero(); // from the wall into the box
+    nrm[verticalAxis] = wall == 0 ? 1.0 : -1.0;
+    const double sqrtMass = std::sqrt(p.mass[i]); // the wall does not move
+    const double dampN = damping.normal * sqrtMass, dampS = damping.tangential * sqrtMass;
+    const VecD vRel = velocity - Space<D>::spinCross(ri * spin, nrm);
+    const double vn = vRel.dot(nrm);
+    const VecD vt = vRel - vn * nrm;
+    const double fn = contact::normalForce(kn_, dampN, overlap, -vn);
+    const VecD ft = contact::tangentialForce(shear, nrm, vt, historyDt, ks_, dampS,
+                                             contact_.friction * std::max(fn, 0.0));
+    force = fn * nrm + ft;
+    torque = -ri * Space<D>::cross(nrm, ft);
+}
+
 template <int D> void Simulation<D>::wallForces(double historyDt)
 {
     auto& p = particles_;
-    const double twoBetaN = 2.0 * contact_.normalDampingRatio;
-    const double twoBetaS = 2.0 * contact_.tangentialDampingRatio;
-    const double mu = contact_.friction;
-    const double sqrtKn = std::sqrt(kn_), sqrtKs = std::sqrt(ks_);
-    const double height = box_.length[verticalAxis];
     const int walls = box_.topWall ? 2 : 1;
-
+    const bool anyAsleep = !sleepers_.empty();
+    const WallDamping damping = wallDamping();
+    const double height = box_.length[verticalAxis];
     for (const int i : wallCandidates_)
     {
-        const double y = p.position[i][verticalAxis];
-        const double ri = p.radius[i];
+        if (anyAsleep && asleep_[i])
+        {
+            continue; // in restForce_
+        }
+        const double y = p.position[i][verticalAxis], ri = p.radius[i];
         for (int wall = 0; wall < walls; ++wall)
         {
-            const double overlap = wall == 0 ? ri - y : ri - (height - y);
-            VecD& shear = wallShear_[wall][i];
-            if (overlap <= 0.0)
+            if ((wall == 0 ? ri - y : ri - (height - y)) <= 0.0) // the common case: no contact
             {
-                shear.setZero();
+                wallShear_[wall][i].setZero();
                 continue;
             }
-            VecD nrm = VecD::Zero(); // from the wall into the box
-            nrm[verticalAxis] = wall == 0 ? 1.0 : -1.0;
-            const double sqrtMass = std::sqrt(p.mass[i]); // the wall does not move
-            const VecD vRel = p.velocity[i] - Space<D>::spinCross(ri * p.angularVelocity[i], nrm);
-            const double vn = vRel.dot(nrm);
-            const VecD vt = vRel - vn * nrm;
-            const double fn = contact::normalForce(kn_, twoBetaN * sqrtKn * sqrtMass, overlap, -vn);
-            const VecD ft =
-                contact::tangentialForce(shear, nrm, vt, historyDt, ks_,
-                                         twoBetaS * sqrtKs * sqrtMass, mu * std::max(fn, 0.0));
-            p.force[i] += fn * nrm + ft;
-            p.torque[i] -= ri * Space<D>::cross(nrm, ft);
+            VecD force;
+            SpinD torque;
+            wallContact(i, wall, p.velocity[i], p.angularVelocity[i], wallShear_[wall][i],
+                        historyDt, damping, force, torque);
+            p.force[i] += force;
+            p.torque[i] += torque;
         }
     }
 }
@@ -504,6 +723,7 @@ template <int D> void Simulation<D>::bondForces(double historyDt)
     auto& p = particles_;
     const double youngs = bondParameters_.youngsModulus;
     const double shearRatio = 1.0 / bondParameters_.stiffnessRatio;
+    const bool anyAsleep = !sleepers_.empty();
     for (auto& b : bonds_)
     {
         if (b.broken)
@@ -511,6 +731,10 @@ template <int D> void Simulation<D>::bondForces(double historyDt)
             continue;
         }
         const int i = b.i, j = b.j;
+        if (anyAsleep && asleep_[i] && asleep_[j])
+        {
+            continue; // a bond between grains at rest carries a constant load (restForce_)
+        }
         const double ri = p.radius[i], rj = p.radius[j];
         const VecD d = box_.minimumImage(p.position[i], p.position[j]);
         const VecD nrm = d.normalized(); // from j to i
@@ -566,6 +790,11 @@ template <int D> void Simulation<D>::bondForces(double historyDt)
             b.shearForce.setZero();
             b.moment = Space<D>::zeroSpin();
             ++bondsBroken_;
+            if (anyAsleep) // the grains of a broken bond wake up
+            {
+                wakeGrain(i);
+                wakeGrain(j);
+            }
             continue;
         }
         const VecD f = b.normalForce * nrm + b.shearForce;
@@ -579,6 +808,11 @@ template <int D> void Simulation<D>::bondForces(double historyDt)
 
 template <int D> void Simulation<D>::step()
 {
+    const bool sleeping = settings_.sleeping.enabled;
+    if (sleeping && asleep_.size() != particles_.size())
+    {
+        growSleepState(); // grains were added (awake); the others sleep on
+    }
     if (!timeStepChecked_)
     {
         checkTimeStep();
@@ -611,6 +845,10 @@ template <int D> void Simulation<D>::step()
     halfKick();
     time_ += dt_;
     ++steps_;
+    if (sleeping && steps_ % settings_.sleeping.checkInterval == 0)
+    {
+        fallAsleep();
+    }
 }
 
 template <int D> void Simulation<D>::run(long steps)

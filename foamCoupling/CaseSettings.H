@@ -18,7 +18,9 @@
 //   coupling { mode prescribed|oneWay|twoWay; }   the other keys only with oneWay/twoWay:
 //            { interval; spinUpTime; initialFlow logLaw|fields|spinUp; channelHeight; }
 //                                                        DEM steps, s, -, [d] above the zero plane
-//   numerics { stiffnessScale; timeStepFactor; skin; }                          -, -, [d]
+//   numerics { stiffnessScale; timeStepFactor; skin; sleeping;                 -, -, [d], on/off
+//              sleepingCoeffs { speed; forceTolerance; checkInterval; quietChecks; } }
+//              (sleepingCoeffs required when sleeping is on)     [m/s], [m g], [steps], -
 #pragma once
 
 #include "Bed.H"
@@ -84,6 +86,7 @@ struct NumericsSettings
     double skin = 0.1;           // [d] Verlet skin, in smallest grain diameters
     int slabsAlongZ = 1;         // parallel runs, 3D: the ranks' grid has this many rows along z
     bool balanceSlabs = false;   // parallel runs: slab borders along x at equal grain counts
+    dem::SleepSettings sleeping; // numerics/sleeping and numerics/sleepingCoeffs (off by default)
 };
 
 struct CaseSettings
