@@ -3,3 +3,7 @@ add_test(NAME utilities.thresholdSearch.synthetic
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testThresholdSearch ${CMAKE_SOURCE_DIR})
 set_tests_properties(utilities.thresholdSearch.synthetic PROPERTIES LABELS utilities
                      ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
+add_test(NAME utilities.runStudy.synthetic
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testRunStudy ${CMAKE_SOURCE_DIR})
+set_tests_properties(utilities.runStudy.synthetic PROPERTIES LABELS utilities TIMEOUT 300
+                     ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
