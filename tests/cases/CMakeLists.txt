@@ -36,3 +36,9 @@ foreach(_mode oneWay twoWay)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCoupledRestart ${CMAKE_SOURCE_DIR} ${_mode})
   set_tests_properties(case.coupled.restart.${_mode} PROPERTIES LABELS case TIMEOUT 600)
 endforeach()
+add_test(NAME case.studies.dictionaries
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testStudyCases ${CMAKE_SOURCE_DIR})
+set_tests_properties(case.studies.dictionaries PROPERTIES LABELS case)
+add_test(NAME case.crustStrength.smoke
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCrustStrengthSmoke ${CMAKE_SOURCE_DIR})
+set_tests_properties(case.crustStrength.smoke PROPERTIES LABELS case TIMEOUT 600)
