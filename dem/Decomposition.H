@@ -91,7 +91,6 @@ public:
     Simulation<D> gatherSimulation() const;
     // Every rank's values, concatenated in rank order, on rank 0 (empty elsewhere). Collective.
     std::vector<double> gather(const std::vector<double>& local) const;
-    MPI_Comm communicator() const { return comm_; }
 
     // GhostExchange: called by the engine.
     void redistribute(Simulation<D>& sim) override;

@@ -85,7 +85,6 @@ public:
         Foam::reduce(local, Foam::orOp<bool>());
         return local;
     }
-    std::size_t grains() const { return sum(sim_.ownedGrains()); }
     std::size_t bondsBroken() const { return sum(sim_.bondsBroken()); }
 
     // The whole system, for writing files: in a parallel run gathered on the master (elsewhere
@@ -95,7 +94,6 @@ public:
 #ifdef ENTRAIN_WITH_MPI
         if (parts_)
         {
-            gathered_.reset();
             gathered_.emplace(parts_->gatherSimulation());
             return *gathered_;
         }
@@ -204,10 +202,6 @@ public:
 #endif
         return report;
     }
-
-#ifdef ENTRAIN_WITH_MPI
-    const dem::Decomposition<D>* decomposition() const { return parts_.get(); }
-#endif
 
 private:
     dem::Simulation<D>& sim_;
