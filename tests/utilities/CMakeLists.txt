@@ -7,3 +7,7 @@ add_test(NAME utilities.runStudy.synthetic
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testRunStudy ${CMAKE_SOURCE_DIR})
 set_tests_properties(utilities.runStudy.synthetic PROPERTIES LABELS utilities TIMEOUT 300
                      ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
+add_test(NAME utilities.tradeStudy.synthetic
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testTradeStudy ${CMAKE_SOURCE_DIR})
+set_tests_properties(utilities.tradeStudy.synthetic PROPERTIES LABELS utilities TIMEOUT 300
+                     ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
