@@ -352,7 +352,8 @@ double installCrust(Simulation<D>& sim, const CrustParameters& crust, const Grai
         for (int k = list.offset[i]; k < list.offset[i + 1]; ++k)
         {
             const int j = list.partner[k];
-            if (p.group[i] != Group::crust || p.group[j] != Group::crust)
+            const int crustEnds = (p.group[i] == Group::crust) + (p.group[j] == Group::crust);
+            if (crustEnds < (crust.bondToSand ? 1 : 2))
             {
                 continue;
             }

@@ -61,6 +61,10 @@ struct CrustParameters
     double thickness = 0.0; // [D] CT = H / D (eq. 6)
     double strength = 0.0;  // [G] CS = F_phi / G (eq. 5)
     double bondGap = 0.01;  // [d] grains closer than this (surface to surface) are bonded
+    // Also bond the crust's lowest grains to the sand grains they touch below the crust's base:
+    // the crust is anchored to the soil. Without it, bonds join crust grains only and the crust
+    // can slide over the sand as one sheet (docs/results.md).
+    bool bondToSand = false;
     BondParameters bond;
     void validate(const std::string& prefix = "crust") const;
 };
@@ -122,7 +126,8 @@ BedSummary summarise(const Simulation<D>& sim, double nominalDiameter, double ze
 template <int D> std::vector<bool> surfaceGrains(const Simulation<D>& sim, double nominalDiameter);
 
 // Marks the grains whose centres lie in the top CT d of the bed as crust and glues every pair of
-// crust grains closer than bondGap d with a bond of radius r_b (from CS), strengths drawn
+// crust grains (with bondToSand, also every crust-sand pair) closer than bondGap d with a bond
+// of radius r_b (from CS), strengths drawn
 // uniformly per bond from the ranges, seeded. Returns r_b.
 template <int D>
 double installCrust(Simulation<D>& sim, const CrustParameters& crust, const GrainParameters& g,

@@ -35,8 +35,9 @@ const Keys contactKeys{"model",
                        "normalDampingRatio",
                        "tangentialDampingRatio",
                        "friction"};
-const Keys crustKeys{"thickness",      "strength",       "bondGap",       "youngsModulus",
-                     "stiffnessRatio", "normalStrength", "shearStrength", "seed"};
+const Keys crustKeys{"thickness",      "strength",       "bondGap",       "bondToSand",
+                     "youngsModulus",  "stiffnessRatio", "normalStrength", "shearStrength",
+                     "seed"};
 const Keys bedKeys{"grains",
                    "length",
                    "height",
@@ -466,6 +467,8 @@ dem::CrustParameters readCrustParameters(const Foam::dictionary& crust, std::uin
     c.thickness = s.number("thickness");
     c.strength = s.number("strength");
     c.bondGap = s.number("bondGap");
+    // optional, off by default: the dictionaries written before it keep their meaning
+    c.bondToSand = crust.found("bondToSand") && s.flag("bondToSand");
     c.bond.youngsModulus = s.number("youngsModulus");
     c.bond.stiffnessRatio = s.number("stiffnessRatio");
     std::tie(c.bond.normalStrengthMin, c.bond.normalStrengthMax) = s.range("normalStrength");

@@ -165,6 +165,50 @@ TEST(Bed, CrustIsTheTopCTDiametersWithBondsBetweenTouchingCrustGrains)
     EXPECT_GT(after.bonds, after.crustGrains);
 }
 
+TEST(Bed, BondToSandAlsoGluesTheCrustBaseToTheSandBelowIt)
+{
+    const double surface = summarise(narrowBed(), diameter, 0.5).surfaceHeight;
+    CrustParameters crust;
+    crust.thickness = 1.5;
+    crust.strength = 100;
+    auto free = narrowBed();
+    installCrust(free, crust, GrainParameters{}, surface, 7);
+    crust.bondToSand = true;
+    auto anchored = narrowBed();
+    installCrust(anchored, crust, GrainParameters{}, surface, 7);
+    const auto& p = anchored.particles();
+    std::size_t crustCrust = 0, crustSand = 0;
+    for (const auto& b : anchored.bonds())
+    {
+        const int crustEnds = (p.group[b.i] == Group::crust) + (p.group[b.j] == Group::crust);
+        ASSERT_GE(crustEnds, 1) << "a bond between two sand grains";
+        (crustEnds == 2 ? crustCrust : crustSand) += 1;
+        const double gap = anchored.box().minimumImage(p.position[b.i], p.position[b.j]).norm() -
+                           p.radius[b.i] - p.radius[b.j];
+        EXPECT_LT(gap, crust.bondGap * diameter);
+    }
+    // The crust-crust bonds are the same as without anchoring; the anchors come on top, about
+    // one per crust grain at the base.
+    EXPECT_EQ(crustCrust, free.bonds().size());
+    EXPECT_GT(crustSand, 0u);
+    // every sand grain touching a crust grain is bonded to it
+    std::size_t touching = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        for (std::size_t j = 0; j < p.size(); ++j)
+        {
+            if (p.group[i] == Group::crust && p.group[j] == Group::sand &&
+                anchored.box().minimumImage(p.position[i], p.position[j]).norm() - p.radius[i] -
+                        p.radius[j] <
+                    crust.bondGap * diameter)
+            {
+                ++touching;
+            }
+        }
+    }
+    EXPECT_EQ(crustSand, touching);
+}
+
 TEST(BedFile, RoundTripsBitIdenticallyWithItsHistory)
 {
     auto sim = narrowBed();
