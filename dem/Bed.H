@@ -65,6 +65,9 @@ struct CrustParameters
     // the crust is anchored to the soil. Without it, bonds join crust grains only and the crust
     // can slide over the sand as one sheet (docs/results.md).
     bool bondToSand = false;
+    // Entrainment of a crust grain needs all its bonds broken (EntrainmentMonitor); without it a
+    // grain counts as soon as its bottom rises above the surface, bonded or not.
+    bool freeGrainsOnly = false;
     BondParameters bond;
     void validate(const std::string& prefix = "crust") const;
 };

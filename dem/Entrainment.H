@@ -7,7 +7,8 @@
 //                      its drag at rest moves away from the kept one by the sleeping tolerance.
 //   EntrainmentMonitor records each grain once, at the step its bottom (y - r) first rises above
 //                      the bed surface: time, id, group, position, velocity, take-off speed
-//                      sqrt(u^2 + w^2) and angle atan2(w, u).
+//                      sqrt(u^2 + w^2) and angle atan2(w, u). With freeGrainsOnly, a grain that
+//                      still has an intact bond does not count (a crust grain must break free).
 #pragma once
 
 #include "Exposure.H"
@@ -36,7 +37,12 @@ template <int D> class EntrainmentMonitor
 {
 public:
     // surfaceHeight [m]: the mean top of the initial surface grains.
-    explicit EntrainmentMonitor(double surfaceHeight) : surface_(surfaceHeight) {}
+    // freeGrainsOnly: a grain with an intact bond is not entrained, however high it is (it rides
+    // on the crust). Needs every bond of a grain on its rank: serial runs only.
+    explicit EntrainmentMonitor(double surfaceHeight, bool freeGrainsOnly = false)
+        : surface_(surfaceHeight), freeGrainsOnly_(freeGrainsOnly)
+    {
+    }
 
     // Records this rank's grains that took off since the last call and flags them
     // (particles().entrained); returns how many did.
@@ -48,12 +54,15 @@ public:
     // After a restart: the events so far, and the flags of the grains they name (by id).
     void restore(Simulation<D>& sim, const std::vector<TakeoffEvent<D>>& events);
     double surfaceHeight() const { return surface_; }
+    bool freeGrainsOnly() const { return freeGrainsOnly_; }
     // This rank's grains whose bottom is above the surface now (airborne or rolling on top).
     std::size_t airborne(const Simulation<D>& sim) const;
 
 private:
     double surface_;
+    bool freeGrainsOnly_;
     std::vector<TakeoffEvent<D>> events_;
+    std::vector<std::uint8_t> bonded_; // (freeGrainsOnly) per grain: an intact bond
 };
 
 template <int D> class WindDrag

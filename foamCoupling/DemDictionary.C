@@ -35,9 +35,9 @@ const Keys contactKeys{"model",
                        "normalDampingRatio",
                        "tangentialDampingRatio",
                        "friction"};
-const Keys crustKeys{"thickness",      "strength",       "bondGap",       "bondToSand",
-                     "youngsModulus",  "stiffnessRatio", "normalStrength", "shearStrength",
-                     "seed"};
+const Keys crustKeys{"thickness",      "strength",       "bondGap",        "bondToSand",
+                     "freeGrainsOnly", "youngsModulus",  "stiffnessRatio", "normalStrength",
+                     "shearStrength",  "seed"};
 const Keys bedKeys{"grains",
                    "length",
                    "height",
@@ -469,6 +469,7 @@ dem::CrustParameters readCrustParameters(const Foam::dictionary& crust, std::uin
     c.bondGap = s.number("bondGap");
     // optional, off by default: the dictionaries written before it keep their meaning
     c.bondToSand = crust.found("bondToSand") && s.flag("bondToSand");
+    c.freeGrainsOnly = crust.found("freeGrainsOnly") && s.flag("freeGrainsOnly");
     c.bond.youngsModulus = s.number("youngsModulus");
     c.bond.stiffnessRatio = s.number("stiffnessRatio");
     std::tie(c.bond.normalStrengthMin, c.bond.normalStrengthMax) = s.range("normalStrength");

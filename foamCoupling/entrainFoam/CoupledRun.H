@@ -481,7 +481,7 @@ template <int D> void CoupledRun<D>::run()
 
     dem::WindDrag<D> drag = caseWindDrag(s_, bed.zeroPlane, sim.box());
     const dem::FluidProperties& fluid = drag.fluid();
-    dem::EntrainmentMonitor<D> monitor(bed.surfaceHeight);
+    dem::EntrainmentMonitor<D> monitor(bed.surfaceHeight, s_.crust.freeGrainsOnly);
     if (restart_)
     {
         // The surface and zero plane of the run's start, not of the bed as it is now.
@@ -510,6 +510,12 @@ template <int D> void CoupledRun<D>::run()
     sim.setTimeStep(demStep);
     const double fluidStep = runTime_.deltaTValue();
     Ranks<D> ranks(sim, s_.numerics.slabsAlongZ);
+    if (ranks.parallel() && s_.crust.freeGrainsOnly)
+    {
+        throw dem::InputError("crust/freeGrainsOnly", "counts a grain only once all its bonds are broken, "
+                                  "which needs every bond of a grain on its own rank: run this "
+                                  "case on one rank, or switch it off (docs/entrainment.md)");
+    }
     if (ranks.parallel())
     {
         sim.refreshNeighbours(); // the ghosts, before the first exposure

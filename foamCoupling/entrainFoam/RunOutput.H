@@ -151,7 +151,7 @@ public:
         count_ = series;
         lastTime_ = sim.time();
         drag.restoreExposure(sim.particles(), fraction, lastUpdate);
-        monitor = dem::EntrainmentMonitor<D>(surface);
+        monitor = dem::EntrainmentMonitor<D>(surface, monitor.freeGrainsOnly());
         monitor.restore(sim, readTakeoffCsv<D>(restartFolder_ + "/events.csv"));
         return zeroPlane;
     }

@@ -165,3 +165,44 @@ TYPED_TEST(WindTest, TakeoffIsRecordedOnceWithItsSpeedAndAngle)
     EXPECT_NEAR(e.angleDeg, std::atan2(0.1, 0.3) * 180 / M_PI, 1e-9);
     EXPECT_EQ(e.id, sim.particles().id[0]);
 }
+
+TYPED_TEST(WindTest, FreeGrainsOnlyCountsABondedGrainOnceItsBondIsBroken)
+{
+    constexpr int D = TypeParam::value;
+    EngineSettings<D> s;
+    s.gravity.setZero();
+    for (const bool freeOnly : {false, true})
+    {
+        Simulation<D> sim(box<D>(10 * diameter, 40 * diameter, 10 * diameter), ContactParameters{},
+                          s);
+        const double surface = 10 * diameter;
+        // two touching grains, bonded, rising together at 0.1 m/s (scripted)
+        for (int k = 0; k < 2; ++k)
+        {
+            sim.addGrain(vec<D>((4 + 2 * radius / diameter * k) * diameter, surface - radius,
+                                5 * diameter),
+                         radius, density);
+            sim.fixGrain(k);
+            sim.particles().velocity[k][verticalAxis] = 0.1;
+        }
+        sim.setBondParameters(BondParameters{});
+        sim.addBond(0, 1, 0.1 * radius, 4e4, 4e4);
+        sim.setTimeStep(0.5 * sim.criticalTimeStep());
+        EntrainmentMonitor<D> monitor(surface, freeOnly);
+        const double crossing = diameter / 0.1;
+        while (sim.time() < 2 * crossing)
+        {
+            sim.step();
+            monitor.check(sim);
+        }
+        EXPECT_EQ(monitor.events().size(), freeOnly ? 0u : 2u) << "freeGrainsOnly " << freeOnly;
+        sim.bonds()[0].broken = true; // (as the bond law breaks it)
+        sim.step();
+        monitor.check(sim);
+        ASSERT_EQ(monitor.events().size(), 2u) << "freeGrainsOnly " << freeOnly;
+        if (freeOnly)
+        {
+            EXPECT_GT(monitor.events()[0].time, 2 * crossing); // recorded at the break
+        }
+    }
+}
