@@ -13,24 +13,32 @@ namespace dem
 template <int D> std::size_t EntrainmentMonitor<D>::check(Simulation<D>& sim)
 {
     auto& p = sim.particles();
-    if (freeGrainsOnly_)
-    {
-        bonded_.assign(p.size(), 0);
-        for (const auto& b : sim.bonds())
-        {
-            if (!b.broken)
-            {
-                bonded_[b.i] = bonded_[b.j] = 1;
-            }
-        }
-    }
+    bool bondsMapped = false; // the intact-bond map, made once per check and only when needed
     std::size_t found = 0;
     for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
     {
-        if (p.entrained[i] || p.position[i][verticalAxis] - p.radius[i] <= surface_ ||
-            (freeGrainsOnly_ && bonded_[i]))
+        if (p.entrained[i] || p.position[i][verticalAxis] - p.radius[i] <= surface_)
         {
             continue;
+        }
+        if (freeGrainsOnly_)
+        {
+            if (!bondsMapped)
+            {
+                bonded_.assign(p.size(), 0);
+                for (const auto& b : sim.bonds())
+                {
+                    if (!b.broken)
+                    {
+                        bonded_[b.i] = bonded_[b.j] = 1;
+                    }
+                }
+                bondsMapped = true;
+            }
+            if (bonded_[i])
+            {
+                continue;
+            }
         }
         p.entrained[i] = 1;
         TakeoffEvent<D> e;

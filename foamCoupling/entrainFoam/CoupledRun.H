@@ -510,12 +510,7 @@ template <int D> void CoupledRun<D>::run()
     sim.setTimeStep(demStep);
     const double fluidStep = runTime_.deltaTValue();
     Ranks<D> ranks(sim, s_.numerics.slabsAlongZ);
-    if (ranks.parallel() && s_.crust.freeGrainsOnly)
-    {
-        throw dem::InputError("crust/freeGrainsOnly", "counts a grain only once all its bonds are broken, "
-                                  "which needs every bond of a grain on its own rank: run this "
-                                  "case on one rank, or switch it off (docs/entrainment.md)");
-    }
+    ranks.requireOwnBonds(s_.crust.freeGrainsOnly);
     if (ranks.parallel())
     {
         sim.refreshNeighbours(); // the ghosts, before the first exposure

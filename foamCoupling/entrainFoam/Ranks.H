@@ -61,6 +61,19 @@ public:
     Ranks& operator=(const Ranks&) = delete;
 
     bool parallel() const { return static_cast<bool>(parts_); }
+
+    // crust/freeGrainsOnly needs every bond of a grain on the grain's rank, which a decomposition
+    // does not give (a bond lives on the rank of its lower-id grain): refused on N ranks.
+    void requireOwnBonds(bool freeGrainsOnly) const
+    {
+        if (parallel() && freeGrainsOnly)
+        {
+            throw dem::InputError("crust/freeGrainsOnly",
+                                  "counts a grain only once all its bonds are broken, which "
+                                  "needs every bond of a grain on its own rank: run this case on "
+                                  "one rank, or switch it off (docs/entrainment.md)");
+        }
+    }
     bool master() const { return Foam::Pstream::master(); }
     int count() const { return Foam::Pstream::nProcs(); }
 

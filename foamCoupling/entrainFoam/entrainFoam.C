@@ -109,12 +109,7 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
          << " of the stable limit " << format(limit).c_str() << " s, stiffness scale "
          << s.numerics.stiffnessScale << "); window " << endTime << " s" << endl;
     Ranks<D> ranks(sim, s.numerics.slabsAlongZ, s.numerics.balanceSlabs);
-    if (ranks.parallel() && s.crust.freeGrainsOnly)
-    {
-        throw dem::InputError("crust/freeGrainsOnly", "counts a grain only once all its bonds are broken, "
-                                  "which needs every bond of a grain on its own rank: run this "
-                                  "case on one rank, or switch it off (docs/entrainment.md)");
-    }
+    ranks.requireOwnBonds(s.crust.freeGrainsOnly);
     if (ranks.parallel())
     {
         const int alongX = ranks.count() / s.numerics.slabsAlongZ;
