@@ -16,7 +16,8 @@
 //   wind { uStar; kappa; roughness; zeroPlaneDepth; dragModel schillerNaumann;
 //          exposureInterval; }    m/s, -, [d], [d], -, DEM steps
 //   coupling { mode prescribed|oneWay|twoWay; }   the other keys only with oneWay/twoWay:
-//            { interval; spinUpTime; initialFlow logLaw|fields|spinUp; channelHeight; }
+//            { interval; spinUpTime; initialFlow logLaw|fields|spinUp; channelHeight;
+//              maxCourant (optional); }
 //                                                        DEM steps, s, -, [d] above the zero plane
 //   numerics { stiffnessScale; timeStepFactor; skin; sleeping;                 -, -, [d], on/off
 //              sleepingCoeffs { speed; forceTolerance; checkInterval; quietChecks; } }
@@ -75,6 +76,9 @@ struct CouplingSettings
         spinUp
     } initialFlow = InitialFlow::logLaw;
     double channelHeight = 120; // [d] the wind's channel above the zero plane (bedGeometry)
+    // The largest Courant number of the flow a run may start with: the channel's flow ran at
+    // 3.1 and diverged at 6 (docs/coupling.md, "The fluid step").
+    double maxCourant = 4.0;
     bool coupled() const { return mode != CouplingMode::prescribed; }
     bool twoWay() const { return mode == CouplingMode::twoWay; }
 };

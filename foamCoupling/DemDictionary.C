@@ -54,7 +54,8 @@ const Keys bedKeys{"grains",
 const Keys fluidKeys{"density", "kinematicViscosity"};
 const Keys windKeys{"uStar",          "kappa",     "roughness",
                     "zeroPlaneDepth", "dragModel", "exposureInterval"};
-const Keys couplingKeys{"mode", "interval", "spinUpTime", "initialFlow", "channelHeight"};
+const Keys couplingKeys{"mode",          "interval",     "spinUpTime",
+                        "initialFlow",   "channelHeight", "maxCourant"};
 const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin",       "sleeping",
                         "sleepingCoeffs", "slabsAlongZ",    "balanceSlabs"};
 const Keys sleepingKeys{"speed", "forceTolerance", "checkInterval", "quietChecks"};
@@ -564,11 +565,17 @@ CouplingSettings readCouplingSettings(const Foam::dictionary& coupling)
         c.initialFlow = static_cast<CouplingSettings::InitialFlow>(
             s.choice("initialFlow", {"logLaw", "fields", "spinUp"}));
         c.channelHeight = s.number("channelHeight");
+        // Optional: the flow's largest Courant number a run may start with.
+        if (coupling.found("maxCourant"))
+        {
+            c.maxCourant = s.number("maxCourant");
+        }
         s.check(
             [&]
             {
                 dem::requireInRange(s.qualified("spinUpTime"), c.spinUpTime, 0.0, HUGE_VAL);
                 dem::requirePositive(s.qualified("channelHeight"), c.channelHeight);
+                dem::requirePositive(s.qualified("maxCourant"), c.maxCourant);
             });
     }
     return c;

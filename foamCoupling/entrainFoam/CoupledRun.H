@@ -509,6 +509,21 @@ template <int D> void CoupledRun<D>::run()
     }
     sim.setTimeStep(demStep);
     const double fluidStep = runTime_.deltaTValue();
+    const double courant = flow.courantNumber(); // (collective)
+    if (courant > s_.coupling.maxCourant)
+    {
+        // Refused before the first step: the flow would diverge some steps later.
+        std::ostringstream msg;
+        msg << "the fluid step of " << fluidStep << " s gives the flow a Courant number of "
+            << courant << " at the start, above coupling/maxCourant " << s_.coupling.maxCourant
+            << " (constant/demProperties), beyond which the flow diverges: shorten deltaT (to "
+            << "below " << fluidStep * s_.coupling.maxCourant / courant << " s)";
+        if (s_.coupling.interval > 0)
+        {
+            msg << "; it is coupling/interval DEM steps, so lower that instead";
+        }
+        throw dem::BedFileError(caseDir_ + "/system/controlDict", msg.str());
+    }
     Ranks<D> ranks(sim, s_.numerics.slabsAlongZ);
     ranks.requireOwnBonds(s_.crust.freeGrainsOnly);
     if (ranks.parallel())
@@ -522,7 +537,8 @@ template <int D> void CoupledRun<D>::run()
     Info << "Wind: " << name(s_.coupling.mode) << " coupling with the flow of "
          << flow.mesh().nCells() << " cells, channel " << format(flow.height() / d, 4).c_str()
          << " d high, body force " << format(flow.bodyForce()).c_str() << " m/s^2 (u* = " << uStar
-         << " m/s); fluid step " << format(fluidStep).c_str() << " s = " << interval
+         << " m/s); fluid step " << format(fluidStep).c_str() << " s (Courant number "
+         << format(courant, 3).c_str() << ") = " << interval
          << " DEM steps of " << format(demStep).c_str() << " s (" << format(demStep / limit, 3).c_str()
          << " of the stable limit, stiffness scale " << s_.numerics.stiffnessScale << ")" << endl;
 
