@@ -516,7 +516,8 @@ template <int D> void CoupledRun<D>::run()
         std::ostringstream msg;
         msg << "the fluid step of " << fluidStep << " s gives the flow a Courant number of "
             << courant << " at the start, above coupling/maxCourant " << s_.coupling.maxCourant
-            << " (constant/demProperties), beyond which the flow diverges: shorten deltaT (to "
+            << " (constant/demProperties), above which the flow risks diverging: shorten "
+               "deltaT (to "
             << "below " << fluidStep * s_.coupling.maxCourant / courant << " s)";
         if (s_.coupling.interval > 0)
         {
