@@ -15,8 +15,14 @@ template <int D> std::size_t EntrainmentMonitor<D>::check(Simulation<D>& sim)
     auto& p = sim.particles();
     bool bondsMapped = false; // the intact-bond map, made once per check and only when needed
     std::size_t found = 0;
-    for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
+    // A sleeping grain has not moved since it was last checked awake, and its bonds are intact
+    // (a bond that breaks wakes both its grains): only the awake ones can take off.
+    const bool sleeping = sim.sleeping().enabled;
+    const std::vector<int>* awake = sleeping ? &sim.awakeGrains() : nullptr;
+    const std::size_t count = sleeping ? awake->size() : sim.ownedGrains();
+    for (std::size_t k = 0; k < count; ++k)
     {
+        const std::size_t i = sleeping ? static_cast<std::size_t>((*awake)[k]) : k;
         if (p.entrained[i] || p.position[i][verticalAxis] - p.radius[i] <= surface_)
         {
             continue;
@@ -133,8 +139,29 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
         appliedUStar_ = wind_.uStar;
     }
     total_.setZero();
+    keptDrags_ = false;
     if (!useFluid_ && wind_.uStar <= 0.0)
     {
+        return;
+    }
+    if (sleeping && !useFluid_)
+    {
+        // A sleeping grain keeps the drag it fell asleep with (the same wind at the same place):
+        // only the awake grains are visited, and totalForce adds the kept drags when asked.
+        for (const int i : sim.awakeGrains())
+        {
+            if (!feelsWind(p, i))
+            {
+                lastDrag_[i].setZero();
+                continue;
+            }
+            Vec<D> slip = -p.velocity[i];
+            slip[0] += wind_.velocity(p.position[i][verticalAxis]);
+            lastDrag_[i] = drag::force(p.mass[i], 2.0 * p.radius[i], relaxationTime(p, i),
+                                       fluid_.kinematicViscosity, slip);
+            p.force[i] += lastDrag_[i];
+        }
+        keptDrags_ = true;
         return;
     }
     const double dt = sim.timeStep();
@@ -151,11 +178,6 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
             continue;
         }
         const bool asleep = sleeping && sim.asleep(i);
-        if (asleep && !useFluid_)
-        {
-            total_ += lastDrag_[i]; // it keeps its drag: the same wind at the same place
-            continue;
-        }
         Vec<D> slip = -p.velocity[i];
         if (useFluid_)
         {
@@ -193,6 +215,24 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
     }
 }
 
+template <int D> Vec<D> WindDrag<D>::totalForce(const Simulation<D>& sim) const
+{
+    if (!keptDrags_)
+    {
+        return total_;
+    }
+    const auto& p = sim.particles();
+    Vec<D> total = Vec<D>::Zero();
+    for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
+    {
+        if (feelsWind(p, i))
+        {
+            total += lastDrag_[i];
+        }
+    }
+    return total;
+}
+
 template <int D> void WindDrag<D>::updateExposure(Simulation<D>& sim)
 {
     auto& p = sim.particles();
@@ -208,10 +248,29 @@ template <int D> void WindDrag<D>::updateExposure(Simulation<D>& sim)
     {
         return; // nothing moved since the last map
     }
-    const std::vector<double> before = p.exposure;
-    map_.compute(p, p.exposure);
+    // The sleeping grains' part of the map is kept while none falls asleep or wakes; each
+    // update adds the awake grains (and any ghosts) to it.
+    const std::size_t owned = sim.ownedGrains();
+    if (stillMapOf_ != sim.sleepTransitions() || still_.size() != p.size())
+    {
+        still_.assign(p.size(), 0);
+        for (std::size_t i = 0; i < owned; ++i)
+        {
+            still_[i] = sim.asleep(i);
+        }
+        map_.computeStill(p, still_);
+        stillMapOf_ = sim.sleepTransitions();
+    }
+    moving_ = sim.awakeGrains();
+    for (std::size_t i = owned; i < p.size(); ++i)
+    {
+        moving_.push_back(static_cast<int>(i));
+    }
+    before_.swap(p.exposure);
+    map_.computeOver(p, moving_, p.exposure);
     mapOfSleepingBed_ = allAsleep;
-    for (std::size_t i = 0; i < sim.ownedGrains() && i < before.size(); ++i)
+    const std::vector<double>& before = before_;
+    for (std::size_t i = 0; i < owned && i < before.size(); ++i)
     {
         if (sim.asleep(i) && (before[i] > 0.0) != (p.exposure[i] > 0.0))
         {

@@ -82,7 +82,7 @@ public:
     long lastUpdate() const { return lastUpdate_; }
     void restoreExposure(Particles<D>& p, const std::vector<double>& fraction, long lastUpdate);
     // Total drag force [N] on this rank's grains in the last step (for momentum checks).
-    const Vec<D>& totalForce() const { return total_; }
+    Vec<D> totalForce(const Simulation<D>& sim) const;
 
     // Coupled modes: the fluid velocity at each grain's centre (particles().fluidVelocity, set
     // by the flow solver before the DEM sub-steps of a fluid step) replaces the log law. While
@@ -120,6 +120,11 @@ private:
     std::vector<Vec<D>> lastDrag_;
     double appliedUStar_ = -1.0;
     bool mapOfSleepingBed_ = false;
+    bool keptDrags_ = false;  // the last step visited the awake grains only (totalForce)
+    long stillMapOf_ = -1;    // sleepTransitions() when the sleeping grains' map was made
+    std::vector<std::uint8_t> still_;
+    std::vector<int> moving_;
+    std::vector<double> before_; // the exposure before an update
 
     void updateExposure(Simulation<D>& sim);
 };

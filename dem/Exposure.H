@@ -8,6 +8,7 @@
 #include "Box.H"
 #include "Particles.H"
 
+#include <cstdint>
 #include <vector>
 
 namespace dem
@@ -23,6 +24,14 @@ public:
     // Fills fraction[i] in [0, 1] for every grain.
     void compute(const Particles<D>& p, std::vector<double>& fraction);
 
+    // The same map in two parts, for a bed whose grains are mostly at rest: computeStill keeps
+    // the map of the grains with still[i] != 0 (they must not move until it is made again);
+    // computeOver then adds the grains of `moving` (every other grain) to a copy of it and fills
+    // fraction as compute does, at a cost of the moving grains and the columns only.
+    void computeStill(const Particles<D>& p, const std::vector<std::uint8_t>& still);
+    void computeOver(const Particles<D>& p, const std::vector<int>& moving,
+                     std::vector<double>& fraction);
+
     double columnWidth() const { return width_; }
 
     // After compute: the grain owning each column (-1 where no grain lies under the column).
@@ -35,6 +44,13 @@ private:
     std::vector<double> topHeight_; // [m] highest surface in each column
     std::vector<int> owner_;        // grain owning each column, -1 if none
     std::vector<int> samples_;      // columns inside each grain's plan
+    // computeStill: the map of the still grains alone
+    std::vector<double> stillTop_;
+    std::vector<int> stillOwner_;
+
+    // Puts grain i into the map (top heights and owners), counting its columns.
+    void add(const Particles<D>& p, std::size_t i);
+    void fractions(std::size_t grains, std::vector<double>& fraction) const;
 };
 
 } // namespace dem

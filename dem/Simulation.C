@@ -183,11 +183,13 @@ template <int D> void Simulation<D>::growSleepState()
         torques->resize(n, Space<D>::zeroSpin());
     }
     sleepListsValid_ = false;
+    ++sleepTransitions_;
 }
 
 template <int D> void Simulation<D>::wakeAll()
 {
     wakeUps_ += static_cast<long>(sleepers_.size());
+    ++sleepTransitions_;
     for (auto* flags : {&asleep_, &wakeRequest_, &changing_})
     {
         flags->clear();

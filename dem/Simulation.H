@@ -196,6 +196,20 @@ public:
             wakeList_.push_back(static_cast<int>(i));
         }
     }
+    // The owned grains that are awake, in index order (sleeping on; made up to date first).
+    // Loops that have nothing to do for a grain at rest visit these instead of every grain.
+    const std::vector<int>& awakeGrains()
+    {
+        if (!sleepListsValid_)
+        {
+            refreshSleepLists();
+        }
+        return awake_;
+    }
+    // Counts the changes of the set of sleeping grains (falls asleep, wake-ups, grains added or
+    // removed): while it stands still, so do the sleeping grains, and what was computed from
+    // them alone (an exposure map of the bed at rest) stays valid.
+    long sleepTransitions() const { return sleepTransitions_; }
     // Falls asleep and wake-ups since the start (diagnostics).
     long fallsAsleep() const { return fallsAsleep_; }
     long wakeUps() const { return wakeUps_; }
@@ -262,6 +276,7 @@ private:
     std::vector<SpinD> hookTorque_;   // [N m]
     bool sleepListsValid_ = false;
     long fallsAsleep_ = 0, wakeUps_ = 0;
+    long sleepTransitions_ = 0;
 
     void rebuild();
     // advanceHistory = false evaluates the forces of the current state without adding the step's

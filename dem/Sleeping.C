@@ -195,6 +195,7 @@ template <int D> void Simulation<D>::fallAsleep()
         changing_[i] = 0;
     }
     fallsAsleep_ += static_cast<long>(falling.size());
+    ++sleepTransitions_;
     refreshSleepLists();
     // One with no awake partner is not visited by the force loops: its force is its rest load
     // from now on, and the reference of the wake test.
@@ -266,6 +267,7 @@ template <int D> void Simulation<D>::applyWakeUps(const std::vector<int>& woken)
         checkForce_[i] = particles_.force[i]; // complete: the half kick that follows uses it
     }
     wakeUps_ += static_cast<long>(woken.size());
+    ++sleepTransitions_;
     sleepListsValid_ = false;
 }
 

@@ -576,6 +576,7 @@ template <int D> void CoupledRun<D>::run()
     // Spin-up: the grains are held; in twoWay their drag acts on the flow already.
     const long spinUpSteps = restart_ ? 0 : std::lround(s_.coupling.spinUpTime / fluidStep);
     const Clock::time_point start = Clock::now();
+    const double cpuStart = cpuSeconds();
     Clock::time_point lastReport = start;
     for (long k = 0; k < spinUpSteps; ++k)
     {
@@ -690,6 +691,7 @@ template <int D> void CoupledRun<D>::run()
     f.wallTimeExchange = exchangeClock_.seconds();
     f.bondsBroken = ranks.bondsBroken();
     f.wallTime = ranks.max(f.wallTime);
+    f.cpuTime = ranks.max(cpuSeconds() - cpuStart);
     f.wallTimeDem = ranks.max(f.wallTimeDem);
     f.wallTimeFluid = ranks.max(f.wallTimeFluid);
     f.wallTimeExchange = ranks.max(f.wallTimeExchange);

@@ -101,6 +101,7 @@ void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEven
       << "  \"bondsBroken\": " << f.bondsBroken << ",\n"
       << "  \"simulatedTime\": " << number(f.simulatedTime) << ",\n"
       << "  \"wallTime\": " << number(f.wallTime) << ",\n"
+      << "  \"cpuTime\": " << number(f.cpuTime) << ",\n"
       << "  \"stoppedEarly\": " << (f.stoppedEarly ? "true" : "false") << ",\n"
       << "  \"dimension\": " << f.dimension << ",\n"
       << "  \"grains\": " << f.grains << ",\n"

@@ -14,6 +14,8 @@ struct RunFigures
     double uStar = 0.0;         // [m/s]
     double simulatedTime = 0.0; // [s] of the run (from the wind's start)
     double wallTime = 0.0;      // [s]
+    double cpuTime = 0.0;       // [s] this process's CPU time over the same span (the rank's
+                                // largest): what the machine's load does not change
     std::size_t bondsBroken = 0;
     long grains = 0;
     long crustGrains = 0;

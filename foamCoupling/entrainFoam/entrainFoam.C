@@ -133,6 +133,7 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
     }
 
     const Clock::time_point start = Clock::now();
+    const double cpuStart = entrain::cpuSeconds();
     Clock::time_point lastReport = start;
     const long totalSteps = static_cast<long>(std::ceil(endTime / sim.timeStep() - 1e-9));
     bool stoppedEarly = false;
@@ -163,8 +164,13 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
             const std::size_t broken = ranks.bondsBroken();
             Info << "t = " << format(sim.time()).c_str() << " s (" << format(100 * done, 3).c_str()
                  << " %), ETA " << format(wall / done * (1 - done), 3).c_str() << " s, airborne "
-                 << airborne << ", entrained " << entrained << ", bonds broken " << broken << ", "
-                 << format((sim.steps() - firstStep) / wall, 3).c_str() << " steps/s" << endl;
+                 << airborne << ", entrained " << entrained << ", bonds broken " << broken;
+            if (sim.sleeping().enabled)
+            {
+                Info << ", asleep " << sim.sleepingGrains();
+            }
+            Info << ", " << format((sim.steps() - firstStep) / wall, 3).c_str() << " steps/s"
+                 << endl;
         }
     }
 
@@ -173,6 +179,7 @@ void run(const entrain::CaseSettings& s, const std::string& caseDir, double endT
                                                 stoppedEarly);
     f.bondsBroken = ranks.bondsBroken();
     f.wallTime = ranks.max(f.wallTime);
+    f.cpuTime = ranks.max(entrain::cpuSeconds() - cpuStart);
     const std::vector<dem::TakeoffEvent<D>> events = ranks.allEvents(monitor.events());
     const std::string out = caseDir + "/postProcessing/entrainment";
     if (ranks.master())

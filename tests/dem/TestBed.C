@@ -315,3 +315,55 @@ TYPED_TEST(ExposureTest, CoveredGrainIsHiddenTopOfAPileIsExposed)
     EXPECT_EQ(f[base], 0.0);         // right under it
     EXPECT_GT(f[1], 0.0);            // the lid is visible
 }
+
+TYPED_TEST(ExposureTest, MapOfStillGrainsWithTheMovingOnesAddedIsTheWholeMap)
+{
+    // computeStill + computeOver (a bed mostly asleep) against compute, on a random heap of
+    // overlapping grains across the periodic sides; then a moving grain moves and the kept map
+    // of the still ones still gives the whole map.
+    constexpr int D = TypeParam::value;
+    const double w = 12 * diameter;
+    Particles<D> p;
+    unsigned state = 12345u;
+    auto uniform = [&state]
+    {
+        state = state * 1664525u + 1013904223u;
+        return (state >> 8) / double(1u << 24);
+    };
+    for (int i = 0; i < (D == 3 ? 400 : 60); ++i)
+    {
+        const double r = radius * (0.7 + 0.6 * uniform());
+        p.add(vec<D>(w * uniform(), 4 * diameter * uniform(), w * uniform()), r, density,
+              Group::sand, i);
+    }
+    std::vector<std::uint8_t> still(p.size());
+    std::vector<int> moving;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        still[i] = uniform() < 0.8;
+        if (!still[i])
+        {
+            moving.push_back(static_cast<int>(i));
+        }
+    }
+    ASSERT_FALSE(moving.empty());
+    ExposureMap<D> whole(box<D>(w, w, w), 0.1 * diameter), parts(box<D>(w, w, w), 0.1 * diameter);
+    std::vector<double> expected, got;
+    parts.computeStill(p, still);
+    for (int round = 0; round < 2; ++round)
+    {
+        whole.compute(p, expected);
+        parts.computeOver(p, moving, got);
+        ASSERT_EQ(got.size(), expected.size());
+        int exposed = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            EXPECT_EQ(got[i], expected[i]) << "grain " << i << ", round " << round;
+            exposed += expected[i] > 0.0;
+        }
+        EXPECT_GT(exposed, 5);
+        EXPECT_EQ(parts.owners(), whole.owners());
+        p.position[moving[0]][verticalAxis] += 5 * diameter; // lifted above the heap
+        p.position[moving[0]][0] += 0.37 * diameter;
+    }
+}

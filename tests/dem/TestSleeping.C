@@ -4,6 +4,7 @@
 // settings are checked.
 #include "Bed.H"
 #include "BedFile.H"
+#include "Entrainment.H"
 #include "Error.H"
 #include "TestHelpers.H"
 
@@ -88,6 +89,57 @@ TEST(Sleeping, CalmBedFallsAsleepAndStaysWhereTheAwakeBedIs)
     // The kinetic energy is that of the few grains that roll on the floor (no rolling
     // resistance: they roll on for ever), which stay awake; the same in both beds to 1e-3.
     EXPECT_NEAR(es.kinetic(), ea.kinetic(), 1e-3 * ea.kinetic() + 1e-30);
+}
+
+TEST(Sleeping, BedUnderAGentleWindSleepsWithTheDragAndExposureOfTheAwakeBed)
+{
+    // The wind's hook on a sleeping bed visits the awake grains only and keeps the sleeping
+    // grains' part of the exposure map: the drag, the exposure and the bed must still be those
+    // of the awake bed under the same wind.
+    Simulation<2> awake = smallBed();
+    Simulation<2> sleeping = smallBed();
+    sleeping.setSleeping(sleepingOn());
+    double surface = 0.0;
+    for (std::size_t i = 0; i < awake.particles().size(); ++i)
+    {
+        surface = std::max(surface, awake.particles().position[i][verticalAxis]);
+    }
+    // A wind far below the threshold: the exposed grains lean on their neighbours and stay.
+    const LogLawWind wind{0.05, 0.4, diameter / 30.0, surface - radius};
+    WindDrag<2> awakeDrag(wind, FluidProperties{}, 0.1 * diameter, 10, awake.box());
+    WindDrag<2> sleepingDrag(wind, FluidProperties{}, 0.1 * diameter, 10, sleeping.box());
+    awake.addForceHook([&](Simulation<2>& sm) { awakeDrag.apply(sm); });
+    sleeping.addForceHook([&](Simulation<2>& sm) { sleepingDrag.apply(sm); });
+    EntrainmentMonitor<2> awakeMonitor(surface + radius), sleepingMonitor(surface + radius);
+    for (long k = 0; k < calmSteps; ++k)
+    {
+        awake.step();
+        sleeping.step();
+        awakeMonitor.check(awake);
+        sleepingMonitor.check(sleeping);
+    }
+    const double n = static_cast<double>(sleeping.particles().size());
+    EXPECT_GT(sleeping.sleepingGrains() / n, 0.9);
+    EXPECT_LT(maxDistance(awake, sleeping), 1e-5 * diameter);
+    const double dragAwake = awakeDrag.totalForce(awake)[0];
+    const double dragSleeping = sleepingDrag.totalForce(sleeping)[0];
+    EXPECT_GT(dragAwake, 0.0);
+    EXPECT_NEAR(dragSleeping / dragAwake, 1.0, 1e-4);
+    // The map kept in parts is the map made from scratch from where the grains are now.
+    ExposureMap<2> fresh(sleeping.box(), 0.1 * diameter);
+    std::vector<double> exposure;
+    fresh.compute(sleeping.particles(), exposure);
+    int exposed = 0;
+    for (std::size_t i = 0; i < exposure.size(); ++i)
+    {
+        EXPECT_NEAR(sleeping.particles().exposure[i], exposure[i], 1e-12) << "grain " << i;
+        EXPECT_EQ(sleeping.particles().exposure[i] > 0.0, awake.particles().exposure[i] > 0.0);
+        exposed += exposure[i] > 0.0;
+    }
+    EXPECT_GT(exposed, 10);
+    EXPECT_EQ(sleepingMonitor.events().size(), awakeMonitor.events().size());
+    std::cout << "asleep " << sleeping.sleepingGrains() / n << ", drag " << dragSleeping << " N ("
+              << dragAwake << " N awake), " << exposed << " grains exposed\n";
 }
 
 TEST(Sleeping, DroppedGrainWakesItsNeighboursAndBouncesAsOnTheAwakeBed)

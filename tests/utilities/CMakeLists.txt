@@ -15,3 +15,7 @@ add_test(NAME utilities.coupledTakeoff.synthetic
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCoupledTakeoff ${CMAKE_SOURCE_DIR})
 set_tests_properties(utilities.coupledTakeoff.synthetic PROPERTIES LABELS utilities TIMEOUT 300
                      ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
+add_test(NAME utilities.entrainmentProbability.synthetic
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testEntrainmentProbability ${CMAKE_SOURCE_DIR})
+set_tests_properties(utilities.entrainmentProbability.synthetic PROPERTIES LABELS utilities
+                     TIMEOUT 300 ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")

@@ -217,7 +217,7 @@ template <int D> int run(const Options& o, std::istringstream& in, const double 
               << " maxSpeed=" << sim.maxSpeed() << " highestBottom=" << highestBottom << "\n";
     if (o.uStar > 0.0)
     {
-        std::cout << "uStar=" << o.uStar << " dragX=" << drag.totalForce()[0] << "\n";
+        std::cout << "uStar=" << o.uStar << " dragX=" << drag.totalForce(sim)[0] << "\n";
     }
     if (o.sleeping)
     {
