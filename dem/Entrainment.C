@@ -15,14 +15,19 @@ template <int D> std::size_t EntrainmentMonitor<D>::check(Simulation<D>& sim)
     auto& p = sim.particles();
     bool bondsMapped = false; // the intact-bond map, made once per check and only when needed
     std::size_t found = 0;
-    // A sleeping grain has not moved since it was last checked awake, and its bonds are intact
-    // (a bond that breaks wakes both its grains): only the awake ones can take off.
+    // A sleeping grain has not moved since it was last checked, awake or in the step it fell
+    // asleep, and its bonds are intact (a bond that breaks wakes both its grains): only those
+    // can take off.
     const bool sleeping = sim.sleeping().enabled;
     const std::vector<int>* awake = sleeping ? &sim.awakeGrains() : nullptr;
-    const std::size_t count = sleeping ? awake->size() : sim.ownedGrains();
+    const std::vector<int>* fell = sleeping ? &sim.fellAsleepInLastStep() : nullptr;
+    const std::size_t count = sleeping ? awake->size() + fell->size() : sim.ownedGrains();
     for (std::size_t k = 0; k < count; ++k)
     {
-        const std::size_t i = sleeping ? static_cast<std::size_t>((*awake)[k]) : k;
+        const std::size_t i =
+            !sleeping ? k
+                      : static_cast<std::size_t>(k < awake->size() ? (*awake)[k]
+                                                                   : (*fell)[k - awake->size()]);
         if (p.entrained[i] || p.position[i][verticalAxis] - p.radius[i] <= surface_)
         {
             continue;
@@ -155,10 +160,7 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
                 lastDrag_[i].setZero();
                 continue;
             }
-            Vec<D> slip = -p.velocity[i];
-            slip[0] += wind_.velocity(p.position[i][verticalAxis]);
-            lastDrag_[i] = drag::force(p.mass[i], 2.0 * p.radius[i], relaxationTime(p, i),
-                                       fluid_.kinematicViscosity, slip);
+            lastDrag_[i] = dragOn(p, i);
             p.force[i] += lastDrag_[i];
         }
         keptDrags_ = true;
@@ -178,17 +180,7 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
             continue;
         }
         const bool asleep = sleeping && sim.asleep(i);
-        Vec<D> slip = -p.velocity[i];
-        if (useFluid_)
-        {
-            slip += p.fluidVelocity[i];
-        }
-        else
-        {
-            slip[0] += wind_.velocity(p.position[i][verticalAxis]);
-        }
-        const Vec<D> f = drag::force(p.mass[i], 2.0 * p.radius[i], relaxationTime(p, i),
-                                     fluid_.kinematicViscosity, slip);
+        const Vec<D> f = dragOn(p, i);
         if (asleep)
         {
             // Coupled: the grain keeps its drag (the engine holds it) and the flow gives it that
@@ -215,6 +207,21 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
     }
 }
 
+template <int D> Vec<D> WindDrag<D>::dragOn(const Particles<D>& p, std::size_t i) const
+{
+    Vec<D> slip = -p.velocity[i];
+    if (useFluid_)
+    {
+        slip += p.fluidVelocity[i];
+    }
+    else
+    {
+        slip[0] += wind_.velocity(p.position[i][verticalAxis]);
+    }
+    return drag::force(p.mass[i], 2.0 * p.radius[i], relaxationTime(p, i),
+                       fluid_.kinematicViscosity, slip);
+}
+
 template <int D> Vec<D> WindDrag<D>::totalForce(const Simulation<D>& sim) const
 {
     if (!keptDrags_)
@@ -223,7 +230,7 @@ template <int D> Vec<D> WindDrag<D>::totalForce(const Simulation<D>& sim) const
     }
     const auto& p = sim.particles();
     Vec<D> total = Vec<D>::Zero();
-    for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
+    for (std::size_t i = 0; i < sim.ownedGrains() && i < lastDrag_.size(); ++i)
     {
         if (feelsWind(p, i))
         {
@@ -244,7 +251,7 @@ template <int D> void WindDrag<D>::updateExposure(Simulation<D>& sim)
         return;
     }
     const bool allAsleep = sim.sleepingGrains() == sim.ownedGrains();
-    if (allAsleep && mapOfSleepingBed_)
+    if (allAsleep && mapOfSleepingBed_ == sim.sleepTransitions())
     {
         return; // nothing moved since the last map
     }
@@ -268,7 +275,7 @@ template <int D> void WindDrag<D>::updateExposure(Simulation<D>& sim)
     }
     before_.swap(p.exposure);
     map_.computeOver(p, moving_, p.exposure);
-    mapOfSleepingBed_ = allAsleep;
+    mapOfSleepingBed_ = allAsleep ? sim.sleepTransitions() : -1;
     const std::vector<double>& before = before_;
     for (std::size_t i = 0; i < owned && i < before.size(); ++i)
     {

@@ -116,17 +116,19 @@ private:
     bool useFluid_ = false;
     // Sleeping grains (Simulation::sleeping()): the drag of each grain at its last awake step
     // (the one it keeps asleep), the u* it was computed with, and whether the exposure map was
-    // made with every grain asleep (then nothing has moved since).
+    // made with every grain asleep and none has woken since (then nothing has moved).
     std::vector<Vec<D>> lastDrag_;
     double appliedUStar_ = -1.0;
-    bool mapOfSleepingBed_ = false;
-    bool keptDrags_ = false;  // the last step visited the awake grains only (totalForce)
+    long mapOfSleepingBed_ = -1; // sleepTransitions() of a map made with every grain asleep
+    bool keptDrags_ = false;     // the last step visited the awake grains only (totalForce)
     long stillMapOf_ = -1;    // sleepTransitions() when the sleeping grains' map was made
     std::vector<std::uint8_t> still_;
     std::vector<int> moving_;
     std::vector<double> before_; // the exposure before an update
 
     void updateExposure(Simulation<D>& sim);
+    // [N] the drag on grain i: the log law's wind, or the flow's velocity at its centre.
+    Vec<D> dragOn(const Particles<D>& p, std::size_t i) const;
 };
 
 } // namespace dem

@@ -20,6 +20,8 @@ template <int D> ExposureMap<D>::ExposureMap(const Box<D>& box, double columnWid
     }
     topHeight_.resize(columns_[0] * columns_[1]);
     owner_.resize(topHeight_.size());
+    stillTop_.assign(topHeight_.size(), -HUGE_VAL); // no still grain until computeStill
+    stillOwner_.assign(topHeight_.size(), -1);
 }
 
 template <int D> void ExposureMap<D>::add(const Particles<D>& p, std::size_t i)
@@ -48,8 +50,11 @@ template <int D> void ExposureMap<D>::add(const Particles<D>& p, std::size_t i)
             }
             const int column = ((kx % columns_[0]) + columns_[0]) % columns_[0] + columns_[0] * wz;
             ++samples_[i];
+            // The highest top owns the column; of equal tops, the grain of lower index (so that
+            // computeOver, which adds the still grains first, gives what compute gives).
             const double top = y + std::sqrt(h2);
-            if (top > topHeight_[column])
+            if (top > topHeight_[column] ||
+                (top == topHeight_[column] && static_cast<int>(i) < owner_[column]))
             {
                 topHeight_[column] = top;
                 owner_[column] = static_cast<int>(i);
@@ -75,11 +80,16 @@ void ExposureMap<D>::fractions(std::size_t grains, std::vector<double>& fraction
     }
 }
 
-template <int D> void ExposureMap<D>::compute(const Particles<D>& p, std::vector<double>& fraction)
+template <int D> void ExposureMap<D>::clear(std::size_t grains)
 {
     std::fill(topHeight_.begin(), topHeight_.end(), -HUGE_VAL);
     std::fill(owner_.begin(), owner_.end(), -1);
-    samples_.assign(p.size(), 0);
+    samples_.assign(grains, 0);
+}
+
+template <int D> void ExposureMap<D>::compute(const Particles<D>& p, std::vector<double>& fraction)
+{
+    clear(p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         add(p, i);
@@ -90,9 +100,7 @@ template <int D> void ExposureMap<D>::compute(const Particles<D>& p, std::vector
 template <int D>
 void ExposureMap<D>::computeStill(const Particles<D>& p, const std::vector<std::uint8_t>& still)
 {
-    std::fill(topHeight_.begin(), topHeight_.end(), -HUGE_VAL);
-    std::fill(owner_.begin(), owner_.end(), -1);
-    samples_.assign(p.size(), 0);
+    clear(p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (i < still.size() && still[i])

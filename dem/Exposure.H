@@ -48,6 +48,7 @@ private:
     std::vector<double> stillTop_;
     std::vector<int> stillOwner_;
 
+    void clear(std::size_t grains); // an empty map, no column counted
     // Puts grain i into the map (top heights and owners), counting its columns.
     void add(const Particles<D>& p, std::size_t i);
     void fractions(std::size_t grains, std::vector<double>& fraction) const;

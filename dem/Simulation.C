@@ -811,6 +811,7 @@ template <int D> void Simulation<D>::bondForces(double historyDt)
 template <int D> void Simulation<D>::step()
 {
     const bool sleeping = settings_.sleeping.enabled;
+    fellAsleep_.clear();
     if (sleeping && asleep_.size() != particles_.size())
     {
         growSleepState(); // grains were added (awake); the others sleep on

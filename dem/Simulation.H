@@ -210,6 +210,8 @@ public:
     // removed): while it stands still, so do the sleeping grains, and what was computed from
     // them alone (an exposure map of the bed at rest) stays valid.
     long sleepTransitions() const { return sleepTransitions_; }
+    // The grains that fell asleep at the end of the last step (after moving in it).
+    const std::vector<int>& fellAsleepInLastStep() const { return fellAsleep_; }
     // Falls asleep and wake-ups since the start (diagnostics).
     long fallsAsleep() const { return fallsAsleep_; }
     long wakeUps() const { return wakeUps_; }
@@ -277,6 +279,7 @@ private:
     bool sleepListsValid_ = false;
     long fallsAsleep_ = 0, wakeUps_ = 0;
     long sleepTransitions_ = 0;
+    std::vector<int> fellAsleep_; // in the last step
 
     void rebuild();
     // advanceHistory = false evaluates the forces of the current state without adding the step's

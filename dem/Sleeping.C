@@ -195,6 +195,7 @@ template <int D> void Simulation<D>::fallAsleep()
         changing_[i] = 0;
     }
     fallsAsleep_ += static_cast<long>(falling.size());
+    fellAsleep_ = falling;
     ++sleepTransitions_;
     refreshSleepLists();
     // One with no awake partner is not visited by the force loops: its force is its rest load

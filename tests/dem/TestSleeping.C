@@ -106,8 +106,9 @@ TEST(Sleeping, BedUnderAGentleWindSleepsWithTheDragAndExposureOfTheAwakeBed)
     }
     // A wind far below the threshold: the exposed grains lean on their neighbours and stay.
     const LogLawWind wind{0.05, 0.4, diameter / 30.0, surface - radius};
-    WindDrag<2> awakeDrag(wind, FluidProperties{}, 0.1 * diameter, 10, awake.box());
-    WindDrag<2> sleepingDrag(wind, FluidProperties{}, 0.1 * diameter, 10, sleeping.box());
+    // (The map is remade every step, so that it can be compared with one made at the end.)
+    WindDrag<2> awakeDrag(wind, FluidProperties{}, 0.1 * diameter, 1, awake.box());
+    WindDrag<2> sleepingDrag(wind, FluidProperties{}, 0.1 * diameter, 1, sleeping.box());
     awake.addForceHook([&](Simulation<2>& sm) { awakeDrag.apply(sm); });
     sleeping.addForceHook([&](Simulation<2>& sm) { sleepingDrag.apply(sm); });
     EntrainmentMonitor<2> awakeMonitor(surface + radius), sleepingMonitor(surface + radius);
@@ -125,7 +126,8 @@ TEST(Sleeping, BedUnderAGentleWindSleepsWithTheDragAndExposureOfTheAwakeBed)
     const double dragSleeping = sleepingDrag.totalForce(sleeping)[0];
     EXPECT_GT(dragAwake, 0.0);
     EXPECT_NEAR(dragSleeping / dragAwake, 1.0, 1e-4);
-    // The map kept in parts is the map made from scratch from where the grains are now.
+    // The map kept in parts is the map made from scratch from where the grains were at the last
+    // step's force evaluation (the drift of the step's end is below 1e-12 d here).
     ExposureMap<2> fresh(sleeping.box(), 0.1 * diameter);
     std::vector<double> exposure;
     fresh.compute(sleeping.particles(), exposure);
