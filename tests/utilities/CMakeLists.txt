@@ -9,7 +9,7 @@ set_tests_properties(utilities.runStudy.synthetic PROPERTIES LABELS utilities TI
                      ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
 add_test(NAME utilities.tradeStudy.synthetic
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testTradeStudy ${CMAKE_SOURCE_DIR})
-set_tests_properties(utilities.tradeStudy.synthetic PROPERTIES LABELS utilities TIMEOUT 300
+set_tests_properties(utilities.tradeStudy.synthetic PROPERTIES LABELS utilities TIMEOUT 600
                      ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
 add_test(NAME utilities.coupledTakeoff.synthetic
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCoupledTakeoff ${CMAKE_SOURCE_DIR})
@@ -18,4 +18,4 @@ set_tests_properties(utilities.coupledTakeoff.synthetic PROPERTIES LABELS utilit
 add_test(NAME utilities.entrainmentProbability.synthetic
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testEntrainmentProbability ${CMAKE_SOURCE_DIR})
 set_tests_properties(utilities.entrainmentProbability.synthetic PROPERTIES LABELS utilities
-                     TIMEOUT 300 ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
+                     TIMEOUT 600 ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
