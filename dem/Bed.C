@@ -5,9 +5,11 @@
 #include "Exposure.H"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 #include <unordered_map>
 
 namespace dem
@@ -70,6 +72,99 @@ template <int D> Box<D> BedBuilder<D>::box() const
         b.length[spanwiseAxis] = bed_.width * grains_.diameter;
     }
     return b;
+}
+
+template <int D> std::string BedBuilder<D>::recipe() const
+{
+    std::ostringstream os;
+    auto line = [&os](const char* key, auto value)
+    {
+        os << key << ' ';
+        if constexpr (std::is_floating_point_v<decltype(value)>)
+        {
+            char text[32];
+            const auto end = std::to_chars(text, text + sizeof(text), value).ptr;
+            os.write(text, end - text);
+        }
+        else
+        {
+            os << value;
+        }
+        os << '\n';
+    };
+    line("dimension", D);
+    line("particles/diameter", grains_.diameter);
+    line("particles/diameterSpread", grains_.diameterSpread);
+    line("particles/density", grains_.density);
+    line("bed/grains", bed_.grains);
+    line("bed/length", bed_.length);
+    line("bed/height", bed_.height);
+    if (D == 3)
+    {
+        line("bed/width", bed_.width);
+    }
+    line("bed/cutHeight", bed_.cutHeight);
+    line("bed/cycles", bed_.cycles);
+    line("bed/calmSpeed", bed_.calmSpeed);
+    line("bed/settleStiffnessScale", bed_.settleStiffnessScale);
+    line("bed/timeStepFactor", bed_.timeStepFactor);
+    line("bed/checkTime", bed_.checkTime);
+    line("bed/quench", bed_.quench ? "true" : "false");
+    line("bed/seed", bed_.seed);
+    line("contact/normalStiffness", contact_.normalStiffness);
+    line("contact/tangentialStiffness", contact_.tangentialStiffness);
+    line("contact/normalDampingRatio", contact_.normalDampingRatio);
+    line("contact/tangentialDampingRatio", contact_.tangentialDampingRatio);
+    line("contact/friction", contact_.friction);
+    line("numerics/stiffnessScale", stiffnessScale_);
+    return os.str();
+}
+
+namespace
+{
+// "key value" lines -> (key, value) in their order.
+std::vector<std::pair<std::string, std::string>> recipeLines(const std::string& recipe)
+{
+    std::vector<std::pair<std::string, std::string>> out;
+    std::istringstream in(recipe);
+    std::string text;
+    while (std::getline(in, text))
+    {
+        const auto gap = text.find(' ');
+        if (gap != std::string::npos)
+        {
+            out.emplace_back(text.substr(0, gap), text.substr(gap + 1));
+        }
+    }
+    return out;
+}
+} // namespace
+
+RecipeDifference firstDifference(const std::string& made, const std::string& now)
+{
+    const auto a = recipeLines(made), b = recipeLines(now);
+    auto value = [](const auto& lines, const std::string& key) -> std::string
+    {
+        for (const auto& [k, v] : lines)
+        {
+            if (k == key)
+            {
+                return v;
+            }
+        }
+        return "(none)";
+    };
+    auto keys = b; // the case's keys in their order, then those only the bed has
+    keys.insert(keys.end(), a.begin(), a.end());
+    for (const auto& entry : keys)
+    {
+        const std::string was = value(a, entry.first), is = value(b, entry.first);
+        if (was != is)
+        {
+            return {entry.first, was, is};
+        }
+    }
+    return {};
 }
 
 template <int D> void BedBuilder<D>::place(Simulation<D>& sim, std::mt19937_64& rng) const

@@ -109,6 +109,12 @@ public:
     // Box of the bed (x periodic, y walls at 0 and the placement height, z periodic in 3D).
     Box<D> box() const;
 
+    // The settings that decide the grains create() returns, one "key value" line each in the
+    // dictionary's spelling ("bed/cutHeight 12"; doubles in their shortest exact form). The bed
+    // file records it, so that a bed made with other settings is recognised (BedFileInfo).
+    // bed/maxSettleTime is not in it: it bounds a settle without changing a calm one.
+    std::string recipe() const;
+
 private:
     GrainParameters grains_;
     BedParameters bed_;
@@ -119,6 +125,14 @@ private:
     // Settles until calm; returns the simulated time it took.
     double settle(Simulation<D>& sim, int cycle, double fallTime, const ProgressFn& progress) const;
 };
+
+// The first key of two recipes (BedBuilder::recipe) whose values differ, with its value in each
+// ("(none)" where a recipe lacks it); key is empty if they agree.
+struct RecipeDifference
+{
+    std::string key, made, now;
+};
+RecipeDifference firstDifference(const std::string& made, const std::string& now);
 
 // Figures of a bed; zeroPlaneDepth is p of H_bed = H0 - p d in the paper's notation, measured
 // here from the mean top of the surface grains (docs/bed.md).

@@ -109,8 +109,21 @@ public:
             return getVec<3>(what);
         }
     }
+    std::string getText(const char* what)
+    {
+        const auto n = get<std::uint32_t>();
+        if (n > data_.size() - pos_)
+        {
+            throw BedFileError(path_, std::string("corrupted: the ") + what +
+                                          " is longer than the file");
+        }
+        std::string text(data_.data() + pos_, n);
+        pos_ += n;
+        return text;
+    }
     std::size_t position() const { return pos_; }
     const std::string& path() const { return path_; }
+    std::uint32_t version = 0;
 
 private:
     std::string path_;
@@ -149,12 +162,12 @@ Reader open(const std::string& path)
     {
         r.get<char>();
     }
-    const auto version = r.get<std::uint32_t>();
-    if (version != bedFileVersion)
+    r.version = r.get<std::uint32_t>();
+    if (r.version < 1 || r.version > bedFileVersion)
     {
         std::ostringstream msg;
-        msg << "has format version " << version << ", this solver reads version " << bedFileVersion
-            << " (create the bed again)";
+        msg << "has format version " << r.version << ", this solver reads versions 1 to "
+            << bedFileVersion << " (create the bed again)";
         throw BedFileError(path, msg.str());
     }
     if (stored != computed)
@@ -174,6 +187,10 @@ BedFileInfo getInfo(Reader& r)
     info.seed = r.get<std::uint64_t>();
     info.grains = r.get<std::int64_t>();
     info.bonds = r.get<std::int64_t>();
+    if (r.version >= 2)
+    {
+        info.recipe = r.getText("recipe");
+    }
     if ((info.dimension != 2 && info.dimension != 3) || info.grains < 0 || info.bonds < 0)
     {
         throw BedFileError(r.path(), "corrupted header");
@@ -199,6 +216,11 @@ void writeBed(const std::string& path, const Simulation<D>& sim, const BedFileIn
     w.put(info.seed);
     w.put(static_cast<std::int64_t>(p.size()));
     w.put(static_cast<std::int64_t>(sim.bonds().size()));
+    w.put(static_cast<std::uint32_t>(info.recipe.size()));
+    for (char c : info.recipe)
+    {
+        w.put(c);
+    }
     w.put(static_cast<std::int64_t>(contacts.size()));
     w.putVec<D>(sim.box().length);
     w.put(static_cast<std::uint8_t>(sim.box().topWall));

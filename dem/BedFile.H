@@ -1,8 +1,8 @@
 // The bed file (constant/bed.dat): a binary, versioned snapshot of a simulation's state — grains
 // (position, velocity, spin, force, torque, radius, density, group, id), contact and wall spring
-// history, bonds (their forces and drawn strengths), the box, the time — and a few facts about how
-// the bed was made (nominal diameter, density, seed), so that a bed made for another case is
-// recognised. Written to a temporary name and renamed; checked on read (magic, version,
+// history, bonds (their forces and drawn strengths), the box, the time — and how the bed was made
+// (nominal diameter, density, seed, and from version 2 the builder's whole recipe), so that a bed
+// made for another case is recognised. Written to a temporary name and renamed; checked on read (magic, version,
 // dimension, sizes, checksum), with a clear error for a truncated, foreign or corrupted file.
 #pragma once
 
@@ -22,6 +22,9 @@ struct BedFileInfo
     std::uint64_t seed = 0;
     long grains = 0;
     long bonds = 0;
+    // BedBuilder::recipe of the settings the bed was made from; empty in a version-1 file, which
+    // did not record it, and where the bed was not made by a BedBuilder.
+    std::string recipe;
 };
 
 class BedFileError : public std::runtime_error
@@ -33,7 +36,8 @@ public:
     }
 };
 
-constexpr std::uint32_t bedFileVersion = 1;
+// Written: 2 (the header holds the recipe). Read: 1 and 2.
+constexpr std::uint32_t bedFileVersion = 2;
 
 template <int D>
 void writeBed(const std::string& path, const Simulation<D>& sim, const BedFileInfo& info);

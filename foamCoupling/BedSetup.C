@@ -41,6 +41,11 @@ template <int D> dem::EngineSettings<D> engineSettings(const CaseSettings& s)
     return e;
 }
 
+template <int D> std::string bedRecipe(const CaseSettings& s)
+{
+    return dem::BedBuilder<D>(s.particles, s.bed, s.contact, s.numerics.stiffnessScale).recipe();
+}
+
 dem::BedFileInfo bedFileInfo(const CaseSettings& s)
 {
     dem::BedFileInfo info;
@@ -48,6 +53,7 @@ dem::BedFileInfo bedFileInfo(const CaseSettings& s)
     info.nominalDiameter = s.particles.diameter;
     info.density = s.particles.density;
     info.seed = s.bed.seed;
+    info.recipe = s.dimension == 3 ? bedRecipe<3>(s) : bedRecipe<2>(s);
     return info;
 }
 
@@ -78,6 +84,14 @@ std::string bedMismatch(const dem::BedFileInfo& file, const CaseSettings& s)
         why << "it holds " << file.bonds
             << " bonds, but a case's bed file holds the sand bed only (the crust is installed "
                "when the bed is loaded)";
+    }
+    else if (!file.recipe.empty())
+    {
+        const auto d = dem::firstDifference(file.recipe, bedFileInfo(s).recipe);
+        if (!d.key.empty())
+        {
+            why << "it was made with " << d.key << " " << d.made << " and the case has " << d.now;
+        }
     }
     return why.str();
 }

@@ -20,12 +20,13 @@ namespace entrain
 // numerics/skin times the smallest diameter.
 template <int D> dem::EngineSettings<D> engineSettings(const CaseSettings& s);
 
-// The facts a bed file made for this case records (dimension, nominal diameter, density, seed).
+// The facts a bed file made for this case records (dimension, nominal diameter, density, seed,
+// and the recipe: every setting the bed builder's grains depend on, dem::BedBuilder::recipe).
 dem::BedFileInfo bedFileInfo(const CaseSettings& s);
 
-// Why a bed file's header does not fit the case, naming the demProperties key ("" if it fits).
-// dem::BedFileInfo records only these facts: a change of, e.g., bed/grains or bed/cutHeight is not
-// recognised and needs createBed -rebuild.
+// Why a bed file's header does not fit the case, naming the demProperties key and both values
+// ("" if it fits). A version-1 file records no recipe: for it only the dimension, diameter,
+// density, seed and (loadSandBed) box are checked.
 std::string bedMismatch(const dem::BedFileInfo& file, const CaseSettings& s);
 
 // Creates the case's sand bed (random placement, settle, cut, repeat; dem::BedBuilder).

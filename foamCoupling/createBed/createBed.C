@@ -5,10 +5,11 @@
 // usage: createBed [-case DIR] [-rebuild]
 //   -rebuild   make the bed again even if constant/bed.dat fits the case
 //
-// A bed file fits the case when its dimension, nominal diameter, density, bed/seed and box size
-// are those of demProperties; one that does not is an error (never silently replaced). Other bed
-// keys (grains, cutHeight, cycles, ...) are not recorded in the file: after changing them, run
-// with -rebuild.
+// A bed file fits the case when it was made from the case's settings: its dimension, nominal
+// diameter, density, bed/seed, box size and recipe (every key of particles { } and bed { } that
+// changes the grains, contact { } and numerics/stiffnessScale; dem::BedBuilder::recipe) are those
+// of demProperties. One that does not is an error naming the key (never silently replaced). A
+// bed file of format version 1 records no recipe: only its first five facts are checked.
 
 #include "BedSetup.H"
 #include "DemDictionary.H"
@@ -84,13 +85,20 @@ void makeBed(const std::string& constant, const entrain::CaseSettings& s, bool r
     // The crust is installed on the bed as it is read back from the file, as entrainFoam does;
     // loading checks that the file fits the case.
     dem::Simulation<D> sim = entrain::loadSandBed<D>(bedPath, s);
-    if (reuse)
+    if (reuse && !dem::readBedInfo(bedPath).recipe.empty())
+    {
+        Info << "Re-using the sand bed " << bedPath.c_str() << " (" << sim.particles().size()
+             << " grains, made from the case's particles, bed, contact and "
+                "numerics/stiffnessScale)."
+             << endl;
+    }
+    else if (reuse)
     {
         Info << "Re-using the sand bed " << bedPath.c_str() << " (" << sim.particles().size()
              << " grains; its dimension, diameter, density, bed/seed and box are the case's)."
              << endl
-             << "    Run createBed -rebuild after changing other keys of bed { } or "
-                "particles/diameterSpread."
+             << "    It is a version-1 bed file, which does not record the other keys it was made "
+                "with: run createBed -rebuild after changing them."
              << endl;
     }
 

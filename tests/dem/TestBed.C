@@ -5,6 +5,7 @@
 #include "TestHelpers.H"
 
 #include <cstdio>
+#include <cstring>
 #include <unistd.h>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -219,7 +220,7 @@ TEST(BedFile, RoundTripsBitIdenticallyWithItsHistory)
     sim.setTimeStep(0.2 * sim.criticalTimeStep());
     sim.run(100); // some spring history and bond load
     sim.refreshNeighbours();
-    const BedFileInfo info{2, diameter, density, 1, 0, 0};
+    const BedFileInfo info{2, diameter, density, 1, 0, 0, ""};
     const std::string a = tempPath("bedA.dat"), b = tempPath("bedB.dat");
     writeBed(a, sim, info);
     auto copy = readBed<2>(a, ContactParameters{}, EngineSettings<2>{});
@@ -247,7 +248,7 @@ TEST(BedFile, BrokenFilesGiveClearErrors)
     }
     sim.refreshNeighbours();
     const std::string path = tempPath("bedC.dat");
-    writeBed(path, sim, BedFileInfo{2, diameter, density, 1, 0, 0});
+    writeBed(path, sim, BedFileInfo{2, diameter, density, 1, 0, 0, ""});
     const auto good = bytes(path);
     auto expectError = [&](const std::vector<char>& content, const std::string& words)
     {
@@ -281,6 +282,101 @@ TEST(BedFile, BrokenFilesGiveClearErrors)
         EXPECT_NE(std::string(e.what()).find("2D bed"), std::string::npos) << e.what();
     }
     EXPECT_NEAR(readBedInfo(path).nominalDiameter, diameter, 0.0);
+}
+
+TEST(BedBuilder, RecipeNamesTheKeyThatChangesTheGrains)
+{
+    const GrainParameters g;
+    const BedParameters b;
+    const ContactParameters c;
+    const std::string made = BedBuilder<2>(g, b, c, 1e-3).recipe();
+    EXPECT_EQ(made, BedBuilder<2>(g, b, c, 1e-3).recipe());
+    EXPECT_TRUE(firstDifference(made, made).key.empty());
+    EXPECT_NE(made.find("particles/diameter 2e-04\n"), std::string::npos) << made;
+    EXPECT_EQ(made.find("bed/width"), std::string::npos) << "a 2D bed has no width: " << made;
+    EXPECT_NE(BedBuilder<3>(g, b, c, 1e-3).recipe().find("bed/width 8\n"), std::string::npos);
+    EXPECT_EQ(made.find("bed/maxSettleTime"), std::string::npos)
+        << "it bounds a settle without changing a calm one: " << made;
+
+    auto expectDifference = [&](const std::string& now, const std::string& key,
+                                const std::string& was, const std::string& is)
+    {
+        const RecipeDifference d = firstDifference(made, now);
+        EXPECT_EQ(d.key, key);
+        EXPECT_EQ(d.made, was);
+        EXPECT_EQ(d.now, is);
+    };
+    BedParameters cut = b;
+    cut.cutHeight = 10;
+    expectDifference(BedBuilder<2>(g, cut, c, 1e-3).recipe(), "bed/cutHeight", "12", "10");
+    BedParameters fewer = b;
+    fewer.grains = 2000;
+    expectDifference(BedBuilder<2>(g, fewer, c, 1e-3).recipe(), "bed/grains", "8000", "2000");
+    GrainParameters spread = g;
+    spread.diameterSpread = 0.2;
+    expectDifference(BedBuilder<2>(spread, b, c, 1e-3).recipe(), "particles/diameterSpread",
+                     "0.1", "0.2");
+    ContactParameters rough = c;
+    rough.friction = 0.5;
+    expectDifference(BedBuilder<2>(g, b, rough, 1e-3).recipe(), "contact/friction", "0.3", "0.5");
+    expectDifference(BedBuilder<2>(g, b, c, 1e-2).recipe(), "numerics/stiffnessScale", "0.001",
+                     "0.01");
+    BedParameters longer = b;
+    longer.maxSettleTime = 5;
+    EXPECT_TRUE(firstDifference(made, BedBuilder<2>(g, longer, c, 1e-3).recipe()).key.empty());
+    expectDifference(BedBuilder<3>(g, b, c, 1e-3).recipe(), "dimension", "2", "3");
+    // a key that only one of them has (a recipe of another version)
+    expectDifference("dimension 2\n", "particles/diameter", "2e-04", "(none)");
+    const RecipeDifference added = firstDifference("dimension 2\n", made);
+    EXPECT_EQ(added.key, "particles/diameter");
+    EXPECT_EQ(added.made, "(none)");
+    EXPECT_EQ(added.now, "2e-04");
+}
+
+namespace
+{
+// A version-1 file: the same content without the recipe (the format before it was recorded).
+std::vector<char> versionOne(const std::vector<char>& v2, std::size_t recipeLength)
+{
+    const std::size_t recipeAt = 8 + 4 + 4 + 5 * 8; // magic, version, dimension, five facts
+    std::vector<char> v1(v2.begin(), v2.begin() + recipeAt);
+    v1.insert(v1.end(), v2.begin() + recipeAt + 4 + recipeLength, v2.end() - 8);
+    const std::uint32_t one = 1;
+    std::memcpy(v1.data() + 8, &one, 4);
+    std::uint64_t h = 1469598103934665603ULL; // FNV-1a, as the file's checksum
+    for (char c : v1)
+    {
+        h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+    }
+    v1.insert(v1.end(), reinterpret_cast<const char*>(&h), reinterpret_cast<const char*>(&h) + 8);
+    return v1;
+}
+} // namespace
+
+TEST(BedFile, RecordsTheRecipeAndStillReadsVersionOneFiles)
+{
+    auto sim = narrowBed();
+    BedFileInfo info{2, diameter, density, 1, 0, 0, ""};
+    info.recipe = BedBuilder<2>(GrainParameters{}, narrowBedParameters(), ContactParameters{}, 1.0)
+                      .recipe();
+    const std::string path = tempPath("bedRecipe.dat"), old = tempPath("bedVersion1.dat");
+    writeBed(path, sim, info);
+    EXPECT_EQ(readBedInfo(path).recipe, info.recipe);
+
+    const auto v1 = versionOne(bytes(path), info.recipe.size());
+    std::ofstream(old, std::ios::binary).write(v1.data(), v1.size());
+    const BedFileInfo read = readBedInfo(old);
+    EXPECT_TRUE(read.recipe.empty());
+    EXPECT_EQ(read.seed, info.seed);
+    EXPECT_EQ(read.grains, static_cast<long>(sim.particles().size()));
+    const auto a = readBed<2>(path, ContactParameters{}, EngineSettings<2>{});
+    const auto b = readBed<2>(old, ContactParameters{}, EngineSettings<2>{});
+    ASSERT_EQ(a.particles().size(), b.particles().size());
+    for (std::size_t i = 0; i < a.particles().size(); ++i)
+    {
+        ASSERT_EQ(a.particles().position[i], b.particles().position[i]) << "grain " << i;
+    }
+    EXPECT_EQ(a.contactHistory().size(), b.contactHistory().size());
 }
 
 template <class T> class ExposureTest : public ::testing::Test

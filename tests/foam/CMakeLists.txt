@@ -16,10 +16,10 @@ foreach(_check IN LISTS _readDictTests)
 endforeach()
 
 # createBed on tiny cases made from cases/sandBed (tests/foam/testCreateBed): a bed is created,
-# summarised and re-used; a bed.dat of another diameter is refused; every kind of bad input of
+# summarised and re-used; a bed.dat made with other settings is refused; every kind of bad input of
 # demProperties stops with exit status 1 and a message naming the file and the key.
 set(_createBedTests
-    createAndReuse create3D otherDiameter
+    createAndReuse create3D otherSettings
     missingKey missingSubDictionary misspeltKey misspeltSubDictionary misspeltModel misspeltMode
     misspeltDragModel wrongType wrongTypeInteger wrongTypeSubDictionary negativeStiffness
     zeroTangentialStiffness dampingRatioOne negativeFriction notANumber infinity overflow
@@ -51,7 +51,8 @@ set(_errorsDictionary
     missingKey misspeltKey misspeltModel wrongType negativeStiffness zeroStiffness
     negativeDensity zeroDiameter dampingRatioOne negativeFriction timeStepAboveLimit
     sleepingNegativeSpeed sleepingNotASwitch
-    settleTimeStepAboveLimit crustTooThick notANumber infinity emptyBed corruptedBed otherDiameter)
+    settleTimeStepAboveLimit crustTooThick notANumber infinity emptyBed corruptedBed otherDiameter
+    otherCutHeight)
 set(_errorsEntrainFoamOnly missingBed endTimeZero endTimeNegative stopAfterNegative twoWay
     coupledNoMesh)
 foreach(_tool createBed entrainFoam)
