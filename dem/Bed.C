@@ -48,17 +48,17 @@ void CrustParameters::validate(const std::string& prefix) const
     requireInRange(prefix + "/thickness", thickness, 0.0, HUGE_VAL);
     requireInRange(prefix + "/strength", strength, 0.0, HUGE_VAL);
     requireInRange(prefix + "/bondGap", bondGap, 0.0, 1.0);
-    bond.validate(prefix);
+    bond.validate(prefix + "/" + bond.name() + "Coeffs");
 }
 
 template <int D>
 BedBuilder<D>::BedBuilder(const GrainParameters& grains, const BedParameters& bed,
-                          const ContactParameters& contact, double stiffnessScale)
+                          const ContactModel& contact, double stiffnessScale)
     : grains_(grains), bed_(bed), contact_(contact), stiffnessScale_(stiffnessScale)
 {
     grains_.validate();
     bed_.validate();
-    contact_.validate();
+    contact_.visit([](const auto& law) { law.coeffs().validate(); });
     requirePositive("numerics/stiffnessScale", stiffnessScale_);
 }
 
@@ -77,10 +77,10 @@ template <int D> Box<D> BedBuilder<D>::box() const
 template <int D> std::string BedBuilder<D>::recipe() const
 {
     std::ostringstream os;
-    auto line = [&os](const char* key, auto value)
+    auto line = [&os](const std::string& key, const auto& value)
     {
         os << key << ' ';
-        if constexpr (std::is_floating_point_v<decltype(value)>)
+        if constexpr (std::is_floating_point_v<std::decay_t<decltype(value)>>)
         {
             char text[32];
             const auto end = std::to_chars(text, text + sizeof(text), value).ptr;
@@ -111,11 +111,13 @@ template <int D> std::string BedBuilder<D>::recipe() const
     line("bed/checkTime", bed_.checkTime);
     line("bed/quench", bed_.quench ? "true" : "false");
     line("bed/seed", bed_.seed);
-    line("contact/normalStiffness", contact_.normalStiffness);
-    line("contact/tangentialStiffness", contact_.tangentialStiffness);
-    line("contact/normalDampingRatio", contact_.normalDampingRatio);
-    line("contact/tangentialDampingRatio", contact_.tangentialDampingRatio);
-    line("contact/friction", contact_.friction);
+    // The contact law and its coefficients, by the names the coefficients have in either layout
+    // of the dictionary (contact/<coefficient> or contact/<model>Coeffs/<coefficient>).
+    line("contact/model", contact_.name());
+    for (const auto& [key, value] : contact_.coefficientList())
+    {
+        line("contact/" + key, value);
+    }
     line("numerics/stiffnessScale", stiffnessScale_);
     return os.str();
 }
@@ -423,7 +425,7 @@ double installCrust(Simulation<D>& sim, const CrustParameters& crust, const Grai
                     double surfaceHeight, std::uint64_t seed, double gravity)
 {
     crust.validate();
-    sim.setBondParameters(crust.bond);
+    sim.setBondModel(crust.bond);
     auto& p = sim.particles();
     const double d = g.diameter;
     const double weight = Particles<D>::sphereMass(0.5 * d, g.density) * gravity; // G [N]
@@ -441,7 +443,8 @@ double installCrust(Simulation<D>& sim, const CrustParameters& crust, const Grai
     sim.refreshNeighbours();
     std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
     const auto& list = sim.neighbours();
-    const BondParameters& bp = crust.bond;
+    const auto [normalMin, normalMax] = crust.bond.normalStrengthRange();
+    const auto [shearMin, shearMax] = crust.bond.shearStrengthRange();
     for (std::size_t i = 0; i + 1 < list.offset.size(); ++i)
     {
         for (int k = list.offset[i]; k < list.offset[i + 1]; ++k)
@@ -456,10 +459,8 @@ double installCrust(Simulation<D>& sim, const CrustParameters& crust, const Grai
             const double gap = dx.norm() - p.radius[i] - p.radius[j];
             if (gap < crust.bondGap * d)
             {
-                const double sigma = bp.normalStrengthMin +
-                                     uniform01(rng) * (bp.normalStrengthMax - bp.normalStrengthMin);
-                const double tau = bp.shearStrengthMin +
-                                   uniform01(rng) * (bp.shearStrengthMax - bp.shearStrengthMin);
+                const double sigma = normalMin + uniform01(rng) * (normalMax - normalMin);
+                const double tau = shearMin + uniform01(rng) * (shearMax - shearMin);
                 sim.addBond(i, j, bondRadius, sigma, tau);
             }
         }

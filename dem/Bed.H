@@ -68,7 +68,7 @@ struct CrustParameters
     // Entrainment of a crust grain needs all its bonds broken (EntrainmentMonitor); without it a
     // grain counts as soon as its bottom rises above the surface, bonded or not.
     bool freeGrainsOnly = false;
-    BondParameters bond;
+    BondModel bond; // crust/bondModel and its coefficients
     void validate(const std::string& prefix = "crust") const;
 };
 
@@ -101,7 +101,7 @@ template <int D> class BedBuilder
 {
 public:
     BedBuilder(const GrainParameters& grains, const BedParameters& bed,
-               const ContactParameters& contact, double stiffnessScale);
+               const ContactModel& contact, double stiffnessScale);
 
     // Runs the paper's procedure; the returned simulation holds the bed at the case's stiffness.
     Simulation<D> create(const ProgressFn& progress = {});
@@ -118,7 +118,7 @@ public:
 private:
     GrainParameters grains_;
     BedParameters bed_;
-    ContactParameters contact_;
+    ContactModel contact_;
     double stiffnessScale_;
 
     void place(Simulation<D>& sim, std::mt19937_64& rng) const;

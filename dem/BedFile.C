@@ -260,7 +260,13 @@ void writeBed(const std::string& path, const Simulation<D>& sim, const BedFileIn
         w.putSpin<D>(b.moment);
         w.put(static_cast<std::uint8_t>(b.broken));
     }
-    const BondParameters& bp = sim.bondParameters();
+    // The bond law's coefficients (the format holds parallelBond's, the one law there is).
+    const ParallelBond* law = sim.bondModel().template as<ParallelBond>();
+    if (!law)
+    {
+        throw BedFileError(path, std::string("cannot store bond model ") + sim.bondModel().name());
+    }
+    const BondParameters& bp = law->coeffs();
     w.put(bp.youngsModulus);
     w.put(bp.stiffnessRatio);
     w.put(bp.normalStrengthMin);
@@ -287,7 +293,7 @@ BedFileInfo readBedInfo(const std::string& path)
 }
 
 template <int D>
-Simulation<D> readBed(const std::string& path, const ContactParameters& contact,
+Simulation<D> readBed(const std::string& path, const ContactModel& contact,
                       const EngineSettings<D>& settings, BedFileInfo* infoOut)
 {
     Reader r = open(path);
@@ -376,7 +382,7 @@ Simulation<D> readBed(const std::string& path, const ContactParameters& contact,
     bp.normalStrengthMax = r.getFinite("bond strength");
     bp.shearStrengthMin = r.getFinite("bond strength");
     bp.shearStrengthMax = r.getFinite("bond strength");
-    sim.setBondParameters(bp);
+    sim.setBondModel(bp);
     for (const auto& b : bonds)
     {
         const std::size_t k = sim.addBond(b.i, b.j, b.radius, b.normalStrength, b.shearStrength);
@@ -405,9 +411,9 @@ Simulation<D> readBed(const std::string& path, const ContactParameters& contact,
 
 template void writeBed(const std::string&, const Simulation<2>&, const BedFileInfo&);
 template void writeBed(const std::string&, const Simulation<3>&, const BedFileInfo&);
-template Simulation<2> readBed(const std::string&, const ContactParameters&,
+template Simulation<2> readBed(const std::string&, const ContactModel&,
                                const EngineSettings<2>&, BedFileInfo*);
-template Simulation<3> readBed(const std::string&, const ContactParameters&,
+template Simulation<3> readBed(const std::string&, const ContactModel&,
                                const EngineSettings<3>&, BedFileInfo*);
 
 } // namespace dem

@@ -48,7 +48,7 @@ BedFileInfo readBedInfo(const std::string& path);
 // Reads a bed into a new simulation built with the given contact parameters and settings (the
 // box comes from the file). Throws BedFileError.
 template <int D>
-Simulation<D> readBed(const std::string& path, const ContactParameters& contact,
+Simulation<D> readBed(const std::string& path, const ContactModel& contact,
                       const EngineSettings<D>& settings, BedFileInfo* info = nullptr);
 
 } // namespace dem

@@ -2,9 +2,10 @@
 add_library(dem
   Error.C
   Particles.C
-  ContactLaw.C
+  models/Coefficients.C
+  models/contact/LinearSpringDashpot.C
   NeighbourList.C
-  ParallelBond.C
+  models/bond/ParallelBond.C
   Exposure.C
   Bed.C
   BedFile.C

@@ -895,7 +895,7 @@ template <int D> Simulation<D> Decomposition<D>::gatherSimulation() const
     {
         index[q.id[i]] = static_cast<int>(i);
     }
-    whole.bondParameters_ = sim_.bondParameters_;
+    whole.setBondModel(sim_.bondModel());
     for (const auto& rec : bonds)
     {
         Bond<D> b = rec.bond;

@@ -149,6 +149,17 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
     {
         return;
     }
+    std::visit([&](const auto& law, const auto& turbulence) { applyWith(law, turbulence, sim); },
+               drag_, turbulence_);
+}
+
+template <int D>
+template <class Law, class Turbulence>
+void WindDrag<D>::applyWith(const Law& law, const Turbulence& turbulence, Simulation<D>& sim)
+{
+    auto& p = sim.particles();
+    const bool sleeping = sim.sleeping().enabled;
+    const double time = sim.time();
     if (sleeping && !useFluid_)
     {
         // A sleeping grain keeps the drag it fell asleep with (the same wind at the same place):
@@ -160,7 +171,7 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
                 lastDrag_[i].setZero();
                 continue;
             }
-            lastDrag_[i] = dragOn(p, i);
+            lastDrag_[i] = dragOn(law, turbulence, p, i, time);
             p.force[i] += lastDrag_[i];
         }
         keptDrags_ = true;
@@ -180,7 +191,7 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
             continue;
         }
         const bool asleep = sleeping && sim.asleep(i);
-        const Vec<D> f = dragOn(p, i);
+        const Vec<D> f = dragOn(law, turbulence, p, i, time);
         if (asleep)
         {
             // Coupled: the grain keeps its drag (the engine holds it) and the flow gives it that
@@ -207,7 +218,10 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
     }
 }
 
-template <int D> Vec<D> WindDrag<D>::dragOn(const Particles<D>& p, std::size_t i) const
+template <int D>
+template <class Law, class Turbulence>
+Vec<D> WindDrag<D>::dragOn(const Law& law, const Turbulence& turbulence, const Particles<D>& p,
+                           std::size_t i, double time) const
 {
     Vec<D> slip = -p.velocity[i];
     if (useFluid_)
@@ -218,8 +232,13 @@ template <int D> Vec<D> WindDrag<D>::dragOn(const Particles<D>& p, std::size_t i
     {
         slip[0] += wind_.velocity(p.position[i][verticalAxis]);
     }
-    return drag::force(p.mass[i], 2.0 * p.radius[i], relaxationTime(p, i),
-                       fluid_.kinematicViscosity, slip);
+    if constexpr (Turbulence::active)
+    {
+        slip += turbulence.template fluctuation<D>(i, p.position[i], time);
+    }
+    const double diameter = 2.0 * p.radius[i];
+    const double reynolds = diameter * slip.norm() / fluid_.kinematicViscosity;
+    return (p.mass[i] / relaxationTime(p, i) * law.correction(reynolds)) * slip;
 }
 
 template <int D> Vec<D> WindDrag<D>::totalForce(const Simulation<D>& sim) const

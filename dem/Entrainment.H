@@ -14,6 +14,8 @@
 #include "Exposure.H"
 #include "Simulation.H"
 #include "Wind.H"
+#include "models/DragModels.H"
+#include "models/TurbulenceModels.H"
 
 #include <algorithm>
 #include <cstdint>
@@ -76,6 +78,16 @@ public:
     // force hook); recomputes the exposure (particles().exposure) every exposureInterval steps.
     void apply(Simulation<D>& sim);
 
+    // The drag law (wind/dragModel) and the turbulence model (wind/turbulence); by default
+    // schillerNaumann and none.
+    void setModels(const DragModel& drag, const TurbulenceModel& turbulence)
+    {
+        drag_ = drag;
+        turbulence_ = turbulence;
+    }
+    const DragModel& dragModel() const { return drag_; }
+    const TurbulenceModel& turbulenceModel() const { return turbulence_; }
+
     void setWind(const LogLawWind& wind) { wind_ = wind; }
     const LogLawWind& wind() const { return wind_; }
     // The DEM step of the last exposure update, and a restart's way back to the same state.
@@ -98,6 +110,14 @@ public:
     {
         return p.exposure[i] > 0.0 || p.entrained[i];
     }
+    // [kg/s] the drag force per slip velocity of grain i at the given slip speed: m f(Re) / T_p
+    // (the implicit part of the two-way exchange).
+    double dragRate(const Particles<D>& p, std::size_t i, double slipSpeed) const
+    {
+        const double re = 2.0 * p.radius[i] * slipSpeed / fluid_.kinematicViscosity;
+        return std::visit([&](const auto& law) { return p.mass[i] * law.correction(re); }, drag_) /
+               relaxationTime(p, i);
+    }
     // [s] the drag relaxation time of grain i (Stokes, eq. 2).
     double relaxationTime(const Particles<D>& p, std::size_t i) const
     {
@@ -109,6 +129,8 @@ public:
 private:
     LogLawWind wind_;
     FluidProperties fluid_;
+    DragModel drag_;
+    TurbulenceModel turbulence_;
     ExposureMap<D> map_;
     int interval_;
     long lastUpdate_ = -1;
@@ -127,8 +149,14 @@ private:
     std::vector<double> before_; // the exposure before an update
 
     void updateExposure(Simulation<D>& sim);
-    // [N] the drag on grain i: the log law's wind, or the flow's velocity at its centre.
-    Vec<D> dragOn(const Particles<D>& p, std::size_t i) const;
+    // The drag loops, one instance per drag law and turbulence model (dispatched once per step).
+    template <class Law, class Turbulence>
+    void applyWith(const Law& law, const Turbulence& turbulence, Simulation<D>& sim);
+    // [N] the drag on grain i: the log law's wind, or the flow's velocity at its centre, plus the
+    // turbulence model's fluctuation.
+    template <class Law, class Turbulence>
+    Vec<D> dragOn(const Law& law, const Turbulence& turbulence, const Particles<D>& p,
+                  std::size_t i, double time) const;
 };
 
 } // namespace dem

@@ -1,7 +1,8 @@
-// Time stepping, contact forces and diagnostics of the DEM engine.
+// Set-up, time stepping and diagnostics of the DEM engine; the force loops are in ForceLoops.H.
 #include "Simulation.H"
 
 #include "Error.H"
+#include "ForceLoops.H"
 
 #include <algorithm>
 #include <cmath>
@@ -22,11 +23,11 @@ void SleepSettings::validate() const
 }
 
 template <int D>
-Simulation<D>::Simulation(const Box<D>& box, const ContactParameters& contact,
+Simulation<D>::Simulation(const Box<D>& box, const ContactModel& contact,
                           const EngineSettings<D>& settings)
     : box_(box), contact_(contact), settings_(settings)
 {
-    contact_.validate();
+    contact_.visit([](const auto& law) { law.coeffs().validate(); });
     requirePositive("numerics/stiffnessScale", settings_.stiffnessScale);
     if (settings_.sleeping.enabled)
     {
@@ -36,8 +37,7 @@ Simulation<D>::Simulation(const Box<D>& box, const ContactParameters& contact,
     {
         requirePositive("domain/length", box_.length[a]);
     }
-    kn_ = contact_.normalStiffness * settings_.stiffnessScale;
-    ks_ = contact_.tangentialStiffness * settings_.stiffnessScale;
+    contact_.setStiffnessScale(settings_.stiffnessScale);
 }
 
 template <int D>
@@ -102,8 +102,7 @@ template <int D> void Simulation<D>::setStiffnessScale(double scale)
     requirePositive("numerics/stiffnessScale", scale);
     const double springRatio = settings_.stiffnessScale / scale;
     settings_.stiffnessScale = scale;
-    kn_ = contact_.normalStiffness * scale;
-    ks_ = contact_.tangentialStiffness * scale;
+    contact_.setStiffnessScale(scale);
     for (auto& s : list_.shear)
     {
         s *= springRatio;
@@ -209,16 +208,16 @@ template <int D> void Simulation<D>::wakeAll()
     growSleepState();
 }
 
-template <int D> void Simulation<D>::setBondParameters(const BondParameters& b)
+template <int D> void Simulation<D>::setBondModel(const BondModel& b)
 {
-    b.validate();
-    bondParameters_ = b;
+    b.visit([](const auto& law) { law.coeffs().validate(); });
+    bondModel_ = b;
     timeStepChecked_ = false;
 }
 
 template <int D> double Simulation<D>::bondNormalStiffness(double ri, double rj) const
 {
-    return bondParameters_.youngsModulus / (ri + rj); // kn_b = E / L, L the centre distance
+    return bondModel_.normalStiffness(ri, rj);
 }
 
 template <int D>
@@ -317,12 +316,13 @@ template <int D> double Simulation<D>::criticalTimeStep() const
         const double kb = bondNormalStiffness(ri, rj);
         const double r = std::min(ri, rj);
         bondNormal = std::max(bondNormal, kb * bond::area(b.radius));
-        bondShear = std::max(bondShear, kb / bondParameters_.stiffnessRatio * bond::area(b.radius));
+        bondShear = std::max(bondShear, bondModel_.shearStiffness(ri, rj) * bond::area(b.radius));
         bondBending = std::max(bondBending, kb * bond::secondMoment(b.radius) / (r * r));
     }
-    const double normal = limit(2.0 * (kn_ + bondNormal) / lightest, contact_.normalDampingRatio);
-    const double tangential =
-        limit(7.0 * (ks_ + bondShear) / lightest, contact_.tangentialDampingRatio);
+    const double normal = limit(2.0 * (normalStiffness() + bondNormal) / lightest,
+                                contact_.normalDampingRatio());
+    const double tangential = limit(7.0 * (tangentialStiffness() + bondShear) / lightest,
+                                    contact_.tangentialDampingRatio());
     const double bending = limit(5.0 * bondBending / lightest, 0.0);
     return std::min({normal, tangential, bending});
 }
@@ -347,7 +347,7 @@ template <int D> void Simulation<D>::checkTimeStep() const
     {
         std::ostringstream msg;
         msg << "time step " << dt_ << " s is above the stable limit " << limit
-            << " s of these contacts (kn = " << kn_ << " N/m, ks = " << ks_
+            << " s of these contacts (kn = " << normalStiffness() << " N/m, ks = " << tangentialStiffness()
             << " N/m on the lightest grain); use deltaT <= " << limit
             << " s or a smaller timeStepFactor";
         throw InputError("deltaT", msg.str());
@@ -513,7 +513,7 @@ template <int D> void Simulation<D>::computeForces(bool advanceHistory)
             p.force[i] = restForce_[i];
             p.torque[i] = restTorque_[i];
         }
-        pairForces<true>(historyDt);
+        contact_.visit([&](const auto& law) { pairForces<std::decay_t<decltype(law)>, true>(law, historyDt); });
     }
     else
     {
@@ -522,10 +522,10 @@ template <int D> void Simulation<D>::computeForces(bool advanceHistory)
             p.force[i] = i < owned ? VecD(p.mass[i] * g) : VecD(VecD::Zero()); // ghosts: pairs
             p.torque[i] = Space<D>::zeroSpin();
         }
-        pairForces<false>(historyDt);
+        contact_.visit([&](const auto& law) { pairForces<std::decay_t<decltype(law)>, false>(law, historyDt); });
     }
-    wallForces(historyDt);
-    bondForces(historyDt);
+    contact_.visit([&](const auto& law) { wallForces(law, historyDt); });
+    bondModel_.visit([&](const auto& law) { bondForces(law, historyDt); });
     if (exchange_)
     {
         exchange_->returnGhostForces(*this); // before the hooks: they act on owned grains
@@ -559,253 +559,6 @@ template <int D> void Simulation<D>::computeForces(bool advanceHistory)
         updateSleepers();
     }
     forcesValid_ = true;
-}
-
-template <int D>
-template <bool Sleeping>
-void Simulation<D>::pairForces(double historyDt)
-{
-    auto& p = particles_;
-    auto& list = list_;
-    const int n = static_cast<int>(p.size());
-    const double twoBetaN = 2.0 * contact_.normalDampingRatio;
-    const double twoBetaS = 2.0 * contact_.tangentialDampingRatio;
-    const double mu = contact_.friction;
-    const double kn = kn_, ks = ks_, dt = historyDt;
-    const double dampN = twoBetaN * std::sqrt(kn), dampS = twoBetaS * std::sqrt(ks);
-
-    const VecD* x = p.position.data();
-    const VecD* v = p.velocity.data();
-    const SpinD* w = p.angularVelocity.data();
-    const double* r = p.radius.data();
-    VecD* f = p.force.data();
-    SpinD* t = p.torque.data();
-    const std::uint8_t* asleep = asleep_.data();
-    std::uint8_t* wake = wakeRequest_.data();
-    const double wakeSpeed2 = settings_.sleeping.speed * settings_.sleeping.speed;
-
-    // Sleeping: only the rows that hold a pair with an awake grain.
-    const int rows = Sleeping ? static_cast<int>(activeRows_.size()) : n;
-    for (int row = 0; row < rows; ++row)
-    {
-        const int i = Sleeping ? activeRows_[row] : row;
-        const int begin = list.offset[i], end = list.offset[i + 1];
-        if (begin == end)
-        {
-            continue;
-        }
-        [[maybe_unused]] const bool iAsleep = Sleeping && asleep[i];
-        const VecD xi = x[i];
-        const VecD vi = v[i];
-        const SpinD wi = w[i];
-        const double ri = r[i];
-        VecD fi = VecD::Zero();
-        SpinD ti = Space<D>::zeroSpin();
-        for (int k = begin; k < end; ++k)
-        {
-            const int j = list.partner[k];
-            if constexpr (Sleeping)
-            {
-                if (iAsleep && asleep[j])
-                {
-                    continue; // both at rest: a constant load, kept in restForce_
-                }
-            }
-            const VecD d = xi - x[j] - list.shift[list.image[k]];
-            const double reach = ri + r[j];
-            const double d2 = d.squaredNorm();
-            if (d2 >= reach * reach)
-            {
-                if ((list.shear[k].array() != 0.0).any())
-                {
-                    list.shear[k].setZero();
-                }
-                continue;
-            }
-            if constexpr (Sleeping)
-            {
-                // A touching awake grain faster than the sleeping speed wakes its partner.
-                if (iAsleep && v[j].squaredNorm() > wakeSpeed2)
-                {
-                    wake[i] = 1;
-                }
-                else if (asleep[j] && vi.squaredNorm() > wakeSpeed2)
-                {
-                    wake[j] = 1;
-                }
-            }
-            const double inverseDistance = 1.0 / std::sqrt(d2);
-            const VecD nrm = d * inverseDistance; // from j to i
-            const double overlap = reach - d2 * inverseDistance;
-            const double sqrtMass = list.sqrtEffectiveMass[k];
-
-            const SpinD armSpin = ri * wi + r[j] * w[j];
-            const VecD vRel = vi - v[j] - Space<D>::spinCross(armSpin, nrm);
-            const double vn = vRel.dot(nrm);
-            const VecD vt = vRel - vn * nrm;
-
-            const double fn = contact::normalForce(kn, dampN * sqrtMass, overlap, -vn);
-            const VecD ft = contact::tangentialForce(list.shear[k], nrm, vt, dt, ks,
-                                                     dampS * sqrtMass, mu * std::max(fn, 0.0));
-            const VecD fc = fn * nrm + ft;
-            fi += fc;
-            f[j] -= fc;
-            const SpinD nxf = Space<D>::cross(nrm, ft);
-            ti -= ri * nxf;
-            t[j] -= r[j] * nxf;
-        }
-        f[i] += fi;
-        t[i] += ti;
-    }
-}
-
-template <int D>
-void Simulation<D>::wallContact(int i, int wall, const VecD& velocity, const SpinD& spin,
-                                VecD& shear, double historyDt, const WallDamping& damping,
-                                VecD& force, SpinD& torque) const
-{
-    const auto& p = particles_;
-    const double y = p.position[i][verticalAxis];
-    const double ri = p.radius[i];
-    const double overlap = wall == 0 ? ri - y : ri - (box_.length[verticalAxis] - y);
-    force = VecD::Zero();
-    torque = Space<D>::zeroSpin();
-    if (overlap <= 0.0)
-    {
-        shear.setZero();
-        return;
-    }
-    VecD nrm = VecD::Zero(); // from the wall into the box
-    nrm[verticalAxis] = wall == 0 ? 1.0 : -1.0;
-    const double sqrtMass = std::sqrt(p.mass[i]); // the wall does not move
-    const double dampN = damping.normal * sqrtMass, dampS = damping.tangential * sqrtMass;
-    const VecD vRel = velocity - Space<D>::spinCross(ri * spin, nrm);
-    const double vn = vRel.dot(nrm);
-    const VecD vt = vRel - vn * nrm;
-    const double fn = contact::normalForce(kn_, dampN, overlap, -vn);
-    const VecD ft = contact::tangentialForce(shear, nrm, vt, historyDt, ks_, dampS,
-                                             contact_.friction * std::max(fn, 0.0));
-    force = fn * nrm + ft;
-    torque = -ri * Space<D>::cross(nrm, ft);
-}
-
-template <int D> void Simulation<D>::wallForces(double historyDt)
-{
-    auto& p = particles_;
-    const int walls = box_.topWall ? 2 : 1;
-    const bool anyAsleep = !sleepers_.empty();
-    const WallDamping damping = wallDamping();
-    const double height = box_.length[verticalAxis];
-    for (const int i : wallCandidates_)
-    {
-        if (anyAsleep && asleep_[i])
-        {
-            continue; // in restForce_
-        }
-        const double y = p.position[i][verticalAxis], ri = p.radius[i];
-        for (int wall = 0; wall < walls; ++wall)
-        {
-            if ((wall == 0 ? ri - y : ri - (height - y)) <= 0.0) // the common case: no contact
-            {
-                wallShear_[wall][i].setZero();
-                continue;
-            }
-            VecD force;
-            SpinD torque;
-            wallContact(i, wall, p.velocity[i], p.angularVelocity[i], wallShear_[wall][i],
-                        historyDt, damping, force, torque);
-            p.force[i] += force;
-            p.torque[i] += torque;
-        }
-    }
-}
-
-template <int D> void Simulation<D>::bondForces(double historyDt)
-{
-    auto& p = particles_;
-    const double youngs = bondParameters_.youngsModulus;
-    const double shearRatio = 1.0 / bondParameters_.stiffnessRatio;
-    const bool anyAsleep = !sleepers_.empty();
-    for (auto& b : bonds_)
-    {
-        if (b.broken)
-        {
-            continue;
-        }
-        const int i = b.i, j = b.j;
-        if (anyAsleep && asleep_[i] && asleep_[j])
-        {
-            continue; // a bond between grains at rest carries a constant load (restForce_)
-        }
-        const double ri = p.radius[i], rj = p.radius[j];
-        const VecD d = box_.minimumImage(p.position[i], p.position[j]);
-        const VecD nrm = d.normalized(); // from j to i
-        const SpinD armSpin = ri * p.angularVelocity[i] + rj * p.angularVelocity[j];
-        const VecD vRel = p.velocity[i] - p.velocity[j] - Space<D>::spinCross(armSpin, nrm);
-        const double vn = vRel.dot(nrm);
-        const VecD vt = vRel - vn * nrm;
-
-        const double kn = youngs / (ri + rj); // [Pa/m] per area, E / L
-        const double ks = kn * shearRatio;
-        const double area = bond::area(b.radius);
-        const double inertia = bond::secondMoment(b.radius);
-
-        b.normalForce -= kn * area * vn * historyDt;
-        // Keep the shear force in the current tangent plane, with its length.
-        const double fs2 = b.shearForce.squaredNorm();
-        if (fs2 > 0.0)
-        {
-            b.shearForce -= nrm * nrm.dot(b.shearForce);
-            const double projected2 = b.shearForce.squaredNorm();
-            if (projected2 > 0.0)
-            {
-                b.shearForce *= std::sqrt(fs2 / projected2);
-            }
-        }
-        b.shearForce -= ks * area * vt * historyDt;
-
-        const SpinD turn = (p.angularVelocity[i] - p.angularVelocity[j]) * historyDt;
-        double bending = 0.0, twist = 0.0;
-        if constexpr (D == 2)
-        {
-            b.moment -= kn * inertia * turn; // all in-plane turning bends the bond
-            bending = std::abs(b.moment);
-        }
-        else
-        {
-            const double twistTurn = turn.dot(nrm);
-            const VecD oldTwist = b.moment.dot(nrm) * nrm;
-            VecD bend = b.moment - oldTwist;
-            bend -= kn * inertia * (turn - twistTurn * nrm);
-            const VecD twistMoment = oldTwist - ks * bond::polarMoment(b.radius) * twistTurn * nrm;
-            b.moment = bend + twistMoment;
-            bending = bend.norm();
-            twist = twistMoment.norm();
-        }
-
-        const double sigma = bond::tensileStress(b.normalForce, bending, b.radius);
-        const double tau = bond::shearStress(b.shearForce.norm(), twist, b.radius);
-        if (sigma > b.normalStrength || tau > b.shearStrength)
-        {
-            b.broken = true;
-            b.normalForce = 0.0;
-            b.shearForce.setZero();
-            b.moment = Space<D>::zeroSpin();
-            ++bondsBroken_;
-            if (anyAsleep) // the grains of a broken bond wake up
-            {
-                wakeGrain(i);
-                wakeGrain(j);
-            }
-            continue;
-        }
-        const VecD f = b.normalForce * nrm + b.shearForce;
-        p.force[i] += f;
-        p.force[j] -= f;
-        const SpinD nxf = Space<D>::cross(nrm, b.shearForce);
-        p.torque[i] += -ri * nxf + b.moment;
-        p.torque[j] += -rj * nxf - b.moment;
-    }
 }
 
 template <int D> void Simulation<D>::step()
@@ -877,8 +630,8 @@ template <int D> Energy Simulation<D>::energy() const
         {
             if (overlaps[wall] > 0.0)
             {
-                e.elastic += 0.5 * kn_ * overlaps[wall] * overlaps[wall] +
-                             0.5 * ks_ * wallShear_[wall][i].squaredNorm();
+                e.elastic += contact_.visit([&](const auto& law)
+                                            { return law.elasticEnergy(overlaps[wall], wallShear_[wall][i]); });
             }
         }
     }
@@ -892,8 +645,8 @@ template <int D> Energy Simulation<D>::energy() const
             const double overlap = p.radius[i] + p.radius[j] - d.norm();
             if (overlap > 0.0)
             {
-                e.elastic +=
-                    0.5 * kn_ * overlap * overlap + 0.5 * ks_ * list.shear[k].squaredNorm();
+                e.elastic += contact_.visit([&](const auto& law)
+                                            { return law.elasticEnergy(overlap, list.shear[k]); });
             }
         }
     }

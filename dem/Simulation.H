@@ -13,10 +13,10 @@
 #pragma once
 
 #include "Box.H"
-#include "ContactLaw.H"
 #include "NeighbourList.H"
-#include "ParallelBond.H"
 #include "Particles.H"
+#include "models/BondModels.H"
+#include "models/ContactModels.H"
 
 #include <functional>
 #include <vector>
@@ -107,7 +107,8 @@ public:
     // An external force model: adds to particles().force / torque once per step.
     using ForceHook = std::function<void(Simulation<D>&)>;
 
-    Simulation(const Box<D>& box, const ContactParameters& contact,
+    // contact: the contact law (contact/model), or linearSpringDashpot's coefficients.
+    Simulation(const Box<D>& box, const ContactModel& contact,
                const EngineSettings<D>& settings = {});
 
     // Grains 0 .. ownedGrains()-1 are this rank's own; in a decomposed run (dem/Decomposition.H)
@@ -115,7 +116,7 @@ public:
     Particles<D>& particles() { return particles_; }
     const Particles<D>& particles() const { return particles_; }
     const Box<D>& box() const { return box_; }
-    const ContactParameters& contact() const { return contact_; }
+    const ContactModel& contact() const { return contact_; }
     const VecD& gravity() const { return settings_.gravity; } // [m/s^2]
     const NeighbourList<D>& neighbours() const { return list_; }
     std::size_t ownedGrains() const { return particles_.size() - ghosts_; }
@@ -131,9 +132,10 @@ public:
     // A fixed grain keeps its position and spin (infinite mass and inertia).
     void fixGrain(std::size_t i);
 
-    // Bonds: the parameters apply to every bond; each bond has its own radius and strengths.
-    void setBondParameters(const BondParameters& b);
-    const BondParameters& bondParameters() const { return bondParameters_; }
+    // Bonds: the law (crust/bondModel) applies to every bond; each bond has its own radius and
+    // strengths. A BondParameters selects parallelBond with those coefficients.
+    void setBondModel(const BondModel& b);
+    const BondModel& bondModel() const { return bondModel_; }
     // Glues grains i and j with a parallel bond carrying no load yet; returns its index.
     std::size_t addBond(std::size_t i, std::size_t j, double radius, double normalStrength,
                         double shearStrength);
@@ -220,8 +222,9 @@ public:
     double time() const { return time_; }
     long steps() const { return steps_; }
     double skin() const { return skin_; }
-    double normalStiffness() const { return kn_; }
-    double tangentialStiffness() const { return ks_; }
+    // [N/m] the contact law's stiffnesses after the stiffness scale
+    double normalStiffness() const { return contact_.normalStiffness(); }
+    double tangentialStiffness() const { return contact_.tangentialStiffness(); }
 
     Energy energy() const;
     double maxSpeed() const;
@@ -235,7 +238,7 @@ private:
     template <int> friend class Decomposition;
 
     Box<D> box_;
-    ContactParameters contact_;
+    ContactModel contact_; // scaled by settings_.stiffnessScale
     EngineSettings<D> settings_;
     Particles<D> particles_;
     NeighbourList<D> list_;
@@ -243,11 +246,10 @@ private:
     std::vector<VecD> wallShear_[2];  // tangential springs with the bottom [0] and top [1] walls
     std::vector<int> wallCandidates_; // grains within a skin of a wall at the last rebuild
     std::vector<ForceHook> hooks_;
-    BondParameters bondParameters_;
+    BondModel bondModel_;
     std::vector<Bond<D>> bonds_;
     std::size_t bondsBroken_ = 0;
 
-    double kn_ = 0.0, ks_ = 0.0; // [N/m] after the stiffness scale
     double skin_ = 0.0;
     double dt_ = 0.0;
     double time_ = 0.0;
@@ -285,21 +287,14 @@ private:
     // advanceHistory = false evaluates the forces of the current state without adding the step's
     // increments to the springs and bonds (the first evaluation, after a change of the grains).
     void computeForces(bool advanceHistory = true);
-    template <bool Sleeping> void pairForces(double historyDt);
-    void wallForces(double historyDt);
+    // The force loops, one instance per law: the engine dispatches once per loop (visit).
+    template <class Law, bool Sleeping> void pairForces(const Law& law, double historyDt);
+    template <class Law> void wallForces(const Law& law, double historyDt);
+    template <class Law> void bondForces(const Law& law, double historyDt);
     // The force and torque of grain i's contact with a wall at the given velocity and spin.
-    struct WallDamping
-    {
-        double normal, tangential; // [N s/m per sqrt(kg)] 2 beta sqrt(k)
-    };
-    WallDamping wallDamping() const
-    {
-        return {2.0 * contact_.normalDampingRatio * std::sqrt(kn_),
-                2.0 * contact_.tangentialDampingRatio * std::sqrt(ks_)};
-    }
-    void wallContact(int i, int wall, const VecD& velocity, const SpinD& spin, VecD& shear,
-                     double historyDt, const WallDamping& damping, VecD& force,
-                     SpinD& torque) const;
+    template <class Law>
+    void wallContact(const Law& law, int i, int wall, const VecD& velocity, const SpinD& spin,
+                     VecD& shear, double historyDt, VecD& force, SpinD& torque) const;
     // Sleeping: the transitions, the lists of awake grains and active rows, the loads of pairs and
     // bonds between grains at rest (zero velocity: springs only).
     void fallAsleep();
@@ -308,7 +303,6 @@ private:
     void refreshSleepLists();
     void addRestLoads(bool add);
     void growSleepState();
-    void bondForces(double historyDt);
     void halfKickAndDrift();
     void halfKick();
     // The half kick (and drift) of the listed grains, or of grains 0 .. count-1.

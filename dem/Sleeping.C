@@ -3,6 +3,8 @@
 // loads that sleeping grains exert on each other, which the force loops then skip.
 #include "Simulation.H"
 
+#include "ForceLoops.H"
+
 #include <cmath>
 
 namespace dem
@@ -72,7 +74,6 @@ template <int D> void Simulation<D>::addRestLoads(bool add)
     // from now on).
     auto& p = particles_;
     const auto& list = list_;
-    const double mu = contact_.friction;
     auto apply = [&](int a, const VecD& force, const SpinD& torque)
     {
         if (add || !changing_[a])
@@ -108,10 +109,15 @@ template <int D> void Simulation<D>::addRestLoads(bool add)
             }
             const double distance = std::sqrt(d2);
             const VecD nrm = d / distance; // from j to i
-            const double fn = kn_ * (reach - distance);
             VecD spring = list.shear[k]; // a copy: the rest load leaves the history as it is
-            const VecD ft = contact::tangentialForce(spring, nrm, VecD(VecD::Zero()), 0.0, ks_,
-                                                     0.0, mu * std::max(fn, 0.0));
+            VecD ft;
+            // The contact law at rest: no approach, no slip, no history increment.
+            const double fn = contact_.visit(
+                [&](const auto& law)
+                {
+                    return law.force(reach - distance, list.sqrtEffectiveMass[k], 0.0, nrm,
+                                     VecD(VecD::Zero()), spring, 0.0, ft);
+                });
             const VecD fc = fn * nrm + ft;
             const SpinD nxf = Space<D>::cross(nrm, ft);
             apply(i, fc, SpinD(-p.radius[i] * nxf));
@@ -183,8 +189,12 @@ template <int D> void Simulation<D>::fallAsleep()
         {
             VecD spring = wallShear_[wall][i], force;
             SpinD torque;
-            wallContact(i, wall, VecD(VecD::Zero()), Space<D>::zeroSpin(), spring, 0.0,
-                        wallDamping(), force, torque);
+            contact_.visit(
+                [&](const auto& law)
+                {
+                    wallContact(law, i, wall, VecD(VecD::Zero()), Space<D>::zeroSpin(), spring,
+                                0.0, force, torque);
+                });
             restForce_[i] += force;
             restTorque_[i] += torque;
         }

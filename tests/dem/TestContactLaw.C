@@ -1,5 +1,5 @@
 // The contact kernels on numbers alone: restitution, dashpot, Coulomb cap, history rotation.
-#include "ContactLaw.H"
+#include "models/contact/ContactLaw.H"
 
 #include <Eigen/Core>
 #include <gtest/gtest.h>

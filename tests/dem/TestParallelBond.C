@@ -131,7 +131,7 @@ TYPED_TEST(ParallelBondTest, ChainDeflectsAsAnEulerBernoulliCantilever)
     Simulation<D> sim(box<D>(40 * diameter, 40 * diameter, 40 * diameter), ContactParameters{}, s);
     BondParameters bp;
     bp.youngsModulus = 1e8; // [Pa] stiffer than Table 1 so the test is short; physics the same
-    sim.setBondParameters(bp);
+    sim.setBondModel(bp);
     for (int k = 0; k <= bonds; ++k)
     {
         sim.addGrain(vec<D>(5 * diameter + k * spacing, 20 * diameter, 20 * diameter), radius,

@@ -213,7 +213,7 @@ TEST(Sleeping, BrokenBondWakesItsGrains)
         const std::size_t a = sim.addGrain(vec<2>(5 * diameter, radius), radius, density);
         const std::size_t b =
             sim.addGrain(vec<2>(6.005 * diameter, radius), radius, density, Group::crust);
-        sim.setBondParameters(BondParameters{});
+        sim.setBondModel(BondParameters{});
         sim.addBond(a, b, 0.1 * radius, 4e4, 4e4);
         SleepSettings s = sleepingOn();
         s.forceTolerance = 1e6;

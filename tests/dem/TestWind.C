@@ -185,7 +185,7 @@ TYPED_TEST(WindTest, FreeGrainsOnlyCountsABondedGrainOnceItsBondIsBroken)
             sim.fixGrain(k);
             sim.particles().velocity[k][verticalAxis] = 0.1;
         }
-        sim.setBondParameters(BondParameters{});
+        sim.setBondModel(BondParameters{});
         sim.addBond(0, 1, 0.1 * radius, 4e4, 4e4);
         sim.setTimeStep(0.5 * sim.criticalTimeStep());
         EntrainmentMonitor<D> monitor(surface, freeOnly);

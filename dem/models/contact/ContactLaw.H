@@ -1,33 +1,14 @@
-// Linear spring–dashpot contact with a tangential spring and Coulomb limit (paper eq. 9–10,
-// Cundall & Strack 1979). The parameters are a plain struct; the arithmetic is a set of small
-// pure functions so that it reads like the physics and can be tested on numbers alone.
-//
-// Usage (constant/demProperties, sub-dictionary "contact"):
-//   property               meaning                                   unit   default (Table 1)
-//   normalStiffness        kn                                        N/m    2e6
-//   tangentialStiffness    ks                                        N/m    2e6
-//   normalDampingRatio     βn, fraction of critical damping          -      0.2
-//   tangentialDampingRatio βs, fraction of critical damping          -      0.2
-//   friction               μ, Coulomb coefficient (grains and walls) -      0.3
+// The arithmetic of contacts as small pure functions on numbers and vectors, so that it reads
+// like the physics and can be tested on numbers alone: the spring–dashpot normal force, its
+// restitution and duration, and the tangential spring with Coulomb limit (Cundall & Strack 1979).
+// The contact models (models/contact/) compose their laws from these.
 #pragma once
 
 #include <cmath>
-#include <string>
 
 namespace dem
 {
 
-struct ContactParameters
-{
-    double normalStiffness = 2e6;        // [N/m] kn, Table 1 of the paper
-    double tangentialStiffness = 2e6;    // [N/m] ks, Table 1
-    double normalDampingRatio = 0.2;     // [-] βn, Table 1
-    double tangentialDampingRatio = 0.2; // [-] βs, Table 1
-    double friction = 0.3;               // [-] μ, Table 1
-
-    // Throws InputError naming the offending key (prefix + "/normalStiffness", ...).
-    void validate(const std::string& prefix = "contact") const;
-};
 
 namespace contact
 {

@@ -1,0 +1,209 @@
+// The force loops of the engine (pairs, walls, bonds), one instance per contact and bond law:
+// Simulation dispatches to them once per loop with the selected law's concrete type, so the law
+// is inlined into the loop (no virtual call per contact). The arithmetic of each contact is the
+// law's (models/); here are the geometry and the bookkeeping of the neighbour list, the wall
+// springs, the sleeping grains and the broken bonds. Included by the engine's sources only.
+#pragma once
+
+#include "Simulation.H"
+
+#include <cmath>
+
+namespace dem
+{
+
+template <int D>
+template <class Law, bool Sleeping>
+void Simulation<D>::pairForces(const Law& law, double historyDt)
+{
+    auto& p = particles_;
+    auto& list = list_;
+    const int n = static_cast<int>(p.size());
+    const double dt = historyDt;
+
+    const VecD* x = p.position.data();
+    const VecD* v = p.velocity.data();
+    const SpinD* w = p.angularVelocity.data();
+    const double* r = p.radius.data();
+    VecD* f = p.force.data();
+    SpinD* t = p.torque.data();
+    const std::uint8_t* asleep = asleep_.data();
+    std::uint8_t* wake = wakeRequest_.data();
+    const double wakeSpeed2 = settings_.sleeping.speed * settings_.sleeping.speed;
+
+    // Sleeping: only the rows that hold a pair with an awake grain.
+    const int rows = Sleeping ? static_cast<int>(activeRows_.size()) : n;
+    for (int row = 0; row < rows; ++row)
+    {
+        const int i = Sleeping ? activeRows_[row] : row;
+        const int begin = list.offset[i], end = list.offset[i + 1];
+        if (begin == end)
+        {
+            continue;
+        }
+        [[maybe_unused]] const bool iAsleep = Sleeping && asleep[i];
+        const VecD xi = x[i];
+        const VecD vi = v[i];
+        const SpinD wi = w[i];
+        const double ri = r[i];
+        VecD fi = VecD::Zero();
+        SpinD ti = Space<D>::zeroSpin();
+        for (int k = begin; k < end; ++k)
+        {
+            const int j = list.partner[k];
+            if constexpr (Sleeping)
+            {
+                if (iAsleep && asleep[j])
+                {
+                    continue; // both at rest: a constant load, kept in restForce_
+                }
+            }
+            const VecD d = xi - x[j] - list.shift[list.image[k]];
+            const double reach = ri + r[j];
+            const double d2 = d.squaredNorm();
+            if (d2 >= reach * reach)
+            {
+                if ((list.shear[k].array() != 0.0).any())
+                {
+                    list.shear[k].setZero();
+                }
+                continue;
+            }
+            if constexpr (Sleeping)
+            {
+                // A touching awake grain faster than the sleeping speed wakes its partner.
+                if (iAsleep && v[j].squaredNorm() > wakeSpeed2)
+                {
+                    wake[i] = 1;
+                }
+                else if (asleep[j] && vi.squaredNorm() > wakeSpeed2)
+                {
+                    wake[j] = 1;
+                }
+            }
+            const double inverseDistance = 1.0 / std::sqrt(d2);
+            const VecD nrm = d * inverseDistance; // from j to i
+            const double overlap = reach - d2 * inverseDistance;
+            const double sqrtMass = list.sqrtEffectiveMass[k];
+
+            const SpinD armSpin = ri * wi + r[j] * w[j];
+            const VecD vRel = vi - v[j] - Space<D>::spinCross(armSpin, nrm);
+            const double vn = vRel.dot(nrm);
+            const VecD vt = vRel - vn * nrm;
+
+            VecD ft;
+            const double fn = law.force(overlap, sqrtMass, -vn, nrm, vt, list.shear[k], dt, ft);
+            const VecD fc = fn * nrm + ft;
+            fi += fc;
+            f[j] -= fc;
+            const SpinD nxf = Space<D>::cross(nrm, ft);
+            ti -= ri * nxf;
+            t[j] -= r[j] * nxf;
+        }
+        f[i] += fi;
+        t[i] += ti;
+    }
+}
+
+template <int D>
+template <class Law>
+void Simulation<D>::wallContact(const Law& law, int i, int wall, const VecD& velocity,
+                                const SpinD& spin, VecD& shear, double historyDt, VecD& force,
+                                SpinD& torque) const
+{
+    const auto& p = particles_;
+    const double y = p.position[i][verticalAxis];
+    const double ri = p.radius[i];
+    const double overlap = wall == 0 ? ri - y : ri - (box_.length[verticalAxis] - y);
+    force = VecD::Zero();
+    torque = Space<D>::zeroSpin();
+    if (overlap <= 0.0)
+    {
+        shear.setZero();
+        return;
+    }
+    VecD nrm = VecD::Zero(); // from the wall into the box
+    nrm[verticalAxis] = wall == 0 ? 1.0 : -1.0;
+    const double sqrtMass = std::sqrt(p.mass[i]); // the wall does not move
+    const VecD vRel = velocity - Space<D>::spinCross(ri * spin, nrm);
+    const double vn = vRel.dot(nrm);
+    const VecD vt = vRel - vn * nrm;
+    VecD ft;
+    const double fn = law.force(overlap, sqrtMass, -vn, nrm, vt, shear, historyDt, ft);
+    force = fn * nrm + ft;
+    torque = -ri * Space<D>::cross(nrm, ft);
+}
+
+template <int D> template <class Law> void Simulation<D>::wallForces(const Law& law, double historyDt)
+{
+    auto& p = particles_;
+    const int walls = box_.topWall ? 2 : 1;
+    const bool anyAsleep = !sleepers_.empty();
+    const double height = box_.length[verticalAxis];
+    for (const int i : wallCandidates_)
+    {
+        if (anyAsleep && asleep_[i])
+        {
+            continue; // in restForce_
+        }
+        const double y = p.position[i][verticalAxis], ri = p.radius[i];
+        for (int wall = 0; wall < walls; ++wall)
+        {
+            if ((wall == 0 ? ri - y : ri - (height - y)) <= 0.0) // the common case: no contact
+            {
+                wallShear_[wall][i].setZero();
+                continue;
+            }
+            VecD force;
+            SpinD torque;
+            wallContact(law, i, wall, p.velocity[i], p.angularVelocity[i], wallShear_[wall][i],
+                        historyDt, force, torque);
+            p.force[i] += force;
+            p.torque[i] += torque;
+        }
+    }
+}
+
+template <int D> template <class Law> void Simulation<D>::bondForces(const Law& law, double historyDt)
+{
+    auto& p = particles_;
+    const bool anyAsleep = !sleepers_.empty();
+    for (auto& b : bonds_)
+    {
+        if (b.broken)
+        {
+            continue;
+        }
+        const int i = b.i, j = b.j;
+        if (anyAsleep && asleep_[i] && asleep_[j])
+        {
+            continue; // a bond between grains at rest carries a constant load (restForce_)
+        }
+        const double ri = p.radius[i], rj = p.radius[j];
+        const VecD d = box_.minimumImage(p.position[i], p.position[j]);
+        const VecD nrm = d.normalized(); // from j to i
+        const SpinD armSpin = ri * p.angularVelocity[i] + rj * p.angularVelocity[j];
+        const VecD vRel = p.velocity[i] - p.velocity[j] - Space<D>::spinCross(armSpin, nrm);
+        const double vn = vRel.dot(nrm);
+        const VecD vt = vRel - vn * nrm;
+        const SpinD relativeSpin = p.angularVelocity[i] - p.angularVelocity[j];
+        if (!law.advance(b, ri, rj, nrm, vn, vt, relativeSpin, historyDt))
+        {
+            ++bondsBroken_;
+            if (anyAsleep) // the grains of a broken bond wake up
+            {
+                wakeGrain(i);
+                wakeGrain(j);
+            }
+            continue;
+        }
+        const VecD f = b.normalForce * nrm + b.shearForce;
+        p.force[i] += f;
+        p.force[j] -= f;
+        const SpinD nxf = Space<D>::cross(nrm, b.shearForce);
+        p.torque[i] += -ri * nxf + b.moment;
+        p.torque[j] += -rj * nxf - b.moment;
+    }
+}
+
+} // namespace dem

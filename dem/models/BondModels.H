@@ -1,0 +1,60 @@
+// The bond laws a case may select with crust/bondModel, and the engine's handle on the selected
+// one. To add a law: its file pair in models/bond/ and its name in the table below.
+#pragma once
+
+#include "models/ModelTable.H"
+#include "models/bond/ParallelBond.H"
+
+namespace dem
+{
+
+using BondModels = ModelTable<ParallelBond>;
+
+// The selected bond law; built from a law or from parallelBond's coefficients (the default).
+class BondModel
+{
+public:
+    BondModel(const BondParameters& b = {}) : law_(ParallelBond(b)) {} // NOLINT
+    BondModel(BondModels::Variant law) : law_(std::move(law)) {}      // NOLINT
+
+    const char* name() const { return modelName(law_); }
+    template <class F> decltype(auto) visit(F&& f) const { return std::visit(f, law_); }
+    std::vector<std::pair<std::string, double>> coefficientList() const
+    {
+        return visit([](const auto& law) { return law.coefficientList(); });
+    }
+    // [Pa/m] the stiffnesses per area of a bond between grains of radii ri and rj
+    double normalStiffness(double ri, double rj) const
+    {
+        return visit([&](const auto& law) { return law.normalStiffness(ri, rj); });
+    }
+    double shearStiffness(double ri, double rj) const
+    {
+        return visit([&](const auto& law) { return law.shearStiffness(ri, rj); });
+    }
+    // [Pa] the strength ranges bonds draw from, and the mean tensile strength (bond radius)
+    std::pair<double, double> normalStrengthRange() const
+    {
+        return visit([](const auto& law) { return law.normalStrengthRange(); });
+    }
+    std::pair<double, double> shearStrengthRange() const
+    {
+        return visit([](const auto& law) { return law.shearStrengthRange(); });
+    }
+    double meanNormalStrength() const
+    {
+        return visit([](const auto& law) { return law.meanNormalStrength(); });
+    }
+    // Throws InputError naming prefix/<coefficient> if a coefficient is out of range.
+    void validate(const std::string& prefix) const
+    {
+        visit([&](const auto& law) { law.coeffs().validate(prefix); });
+    }
+    // The law's coefficients if it is the given model, else nullptr (the bed file stores them).
+    template <class Law> const Law* as() const { return std::get_if<Law>(&law_); }
+
+private:
+    BondModels::Variant law_;
+};
+
+} // namespace dem

@@ -1,0 +1,78 @@
+// Run-time selection of a model by name, OpenFOAM style, with no virtual call in the hot loops:
+// the models of one kind (contact laws, bond laws, drag laws, ...) are listed once, in a
+// ModelTable, and the selected one is held as a std::variant. A force loop is a template on the
+// model type; the engine dispatches once per loop with visit(), so the compiler inlines the law
+// into the loop.
+//
+// A model class provides
+//   static constexpr const char* typeName;            its dictionary name
+//   static Model read(const Coefficients& coeffs);     built from its <typeName>Coeffs
+// and whatever its loop needs. Adding a model = its file pair plus one entry in the table.
+#pragma once
+
+#include "Coefficients.H"
+#include "Error.H"
+
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace dem
+{
+
+template <class... Models> class ModelTable
+{
+public:
+    using Variant = std::variant<Models...>;
+
+    // The names a dictionary may give, in the table's order.
+    static std::vector<std::string> names() { return {Models::typeName...}; }
+
+    static bool has(const std::string& name)
+    {
+        for (const std::string& n : names())
+        {
+            if (n == name)
+            {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    // The model called name, read from its coefficients. key names the selecting entry in
+    // messages ("contact/model"): an unknown name throws InputError listing the valid names.
+    static Variant read(const std::string& key, const std::string& name,
+                        const Coefficients& coeffs)
+    {
+        Variant model;
+        const bool found = ((name == Models::typeName
+                                 ? (model.template emplace<Models>(Models::read(coeffs)), true)
+                                 : false) ||
+                            ...);
+        if (!found)
+        {
+            throw InputError(key, "unknown model '" + name + "'; valid models: " + list());
+        }
+        return model;
+    }
+
+    // "a b c": the valid names for a message.
+    static std::string list()
+    {
+        std::string s;
+        for (const std::string& n : names())
+        {
+            s += (s.empty() ? "" : " ") + n;
+        }
+        return s;
+    }
+};
+
+// The name of the model a variant holds.
+template <class Variant> const char* modelName(const Variant& model)
+{
+    return std::visit([](const auto& m) { return std::decay_t<decltype(m)>::typeName; }, model);
+}
+
+} // namespace dem

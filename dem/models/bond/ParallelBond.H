@@ -1,0 +1,189 @@
+// Parallel bonds between crust grains (Potyondy & Cundall 2004; the paper's eq. 7–8): an elastic
+// cylinder of radius r_b glued across the contact that carries a normal force, a shear force and
+// a bending moment (and a twisting moment in 3D), built up incrementally from the relative motion
+// of the two grains. It breaks for good when the tensile stress -Fn/A + |M| r_b / I exceeds the
+// bond's normal strength sigma_c or the shear stress |Fs|/A (+ |Mt| r_b / J) exceeds tau_c; the
+// contact law carries on underneath.
+//
+// Usage (constant/demProperties):
+//   crust
+//   {
+//       bondModel   parallelBond;      (optional; parallelBond is the default)
+//       parallelBondCoeffs
+//       {
+//   property                meaning                                          unit  default
+//   youngsModulus           E; bond normal stiffness per area kn_b = E / L   Pa    1e6 (Table 1)
+//   stiffnessRatio          kn/ks of the bond (shear stiffness ks_b = kn_b/ratio) -   1
+//   normalStrength          sigma_c range (min max), drawn per bond          Pa    (4e4 5e4)
+//   shearStrength           tau_c range (min max), drawn per bond            Pa    (4e4 5e4)
+//       }
+//       strength            CS = F_phi / G, sets r_b from mean(sigma_c) pi r_b^2 = CS G  -
+//   }
+// The bond stiffness is E / L whatever numerics/stiffnessScale (the contacts' speed knob).
+#pragma once
+
+#include "Space.H"
+#include "models/Coefficients.H"
+
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace dem
+{
+
+struct BondParameters
+{
+    double youngsModulus = 1e6;     // [Pa] E, Table 1
+    double stiffnessRatio = 1.0;    // [-] kn_b / ks_b, as kn/ks of the contacts (Table 1)
+    double normalStrengthMin = 4e4; // [Pa] sigma_c, Table 1
+    double normalStrengthMax = 5e4; // [Pa]
+    double shearStrengthMin = 4e4;  // [Pa] tau_c, Table 1
+    double shearStrengthMax = 5e4;  // [Pa]
+
+    double meanNormalStrength() const { return 0.5 * (normalStrengthMin + normalStrengthMax); }
+    void validate(const std::string& prefix = "crust") const;
+};
+
+// Bond radius [m] from the crust strength: mean(sigma_c) pi r_b^2 = CS G (DESIGN §4).
+double bondRadiusFromStrength(double crustStrength, double grainWeight, double meanNormalStrength);
+
+// The state of one bond: the two grains, its geometry, its strengths and the forces it carries.
+template <int D> struct Bond
+{
+    std::int32_t i = -1, j = -1;           // local grain indices (the pair vector is x_i - x_j)
+    double radius = 0.0;                   // [m] r_b
+    double normalStrength = 0.0;           // [Pa] sigma_c drawn for this bond
+    double shearStrength = 0.0;            // [Pa] tau_c drawn for this bond
+    double normalForce = 0.0;              // [N] Fn, positive in compression
+    Vec<D> shearForce = Vec<D>::Zero();    // [N] on grain i
+    Spin<D> moment = Space<D>::zeroSpin(); // [N m] bending (+ twist in 3D) on grain i
+    bool broken = false;
+};
+
+namespace bond
+{
+
+inline double area(double r)
+{
+    return M_PI * r * r;
+}
+inline double secondMoment(double r)
+{
+    return 0.25 * M_PI * r * r * r * r;
+} // I_b
+inline double polarMoment(double r)
+{
+    return 0.5 * M_PI * r * r * r * r;
+} // J_b = 2 I_b
+
+// Largest tensile stress [Pa] in the bond: -Fn/A + |M_bending| r_b / I_b.
+inline double tensileStress(double normalForce, double bendingMoment, double r)
+{
+    return -normalForce / area(r) + std::abs(bendingMoment) * r / secondMoment(r);
+}
+
+// Largest shear stress [Pa]: |Fs|/A + |M_twist| r_b / J_b.
+inline double shearStress(double shearForce, double twistMoment, double r)
+{
+    return std::abs(shearForce) / area(r) + std::abs(twistMoment) * r / polarMoment(r);
+}
+
+} // namespace bond
+
+// The bond law parallelBond: the elastic cylinder above, loaded incrementally.
+class ParallelBond
+{
+public:
+    static constexpr const char* typeName = "parallelBond";
+
+    explicit ParallelBond(const BondParameters& b = {}) : coeffs_(b) {}
+    static ParallelBond read(const Coefficients& coeffs);
+
+    const BondParameters& coeffs() const { return coeffs_; }
+    std::vector<std::pair<std::string, double>> coefficientList() const;
+    // [Pa] the ranges each bond draws its strengths from, uniformly, at installation
+    std::pair<double, double> normalStrengthRange() const
+    {
+        return {coeffs_.normalStrengthMin, coeffs_.normalStrengthMax};
+    }
+    std::pair<double, double> shearStrengthRange() const
+    {
+        return {coeffs_.shearStrengthMin, coeffs_.shearStrengthMax};
+    }
+    double meanNormalStrength() const { return coeffs_.meanNormalStrength(); }
+
+    // [Pa/m] normal stiffness per area of a bond between grains of radii ri and rj: E / L, L the
+    // centre distance; the shear stiffness is this over stiffnessRatio.
+    double normalStiffness(double ri, double rj) const { return coeffs_.youngsModulus / (ri + rj); }
+    double shearStiffness(double ri, double rj) const
+    {
+        return normalStiffness(ri, rj) / coeffs_.stiffnessRatio;
+    }
+
+    // Advances bond b over historyDt from the relative motion of its grains: normal unit vector
+    // from j to i, tangential relative velocity slip and normal speed vn of the contact points,
+    // relative spin (omega_i - omega_j). Returns false if the bond broke (its loads are then zero).
+    template <int D>
+    bool advance(Bond<D>& b, double ri, double rj, const Vec<D>& normal, double vn,
+                 const Vec<D>& slip, const Spin<D>& relativeSpin, double historyDt) const
+    {
+        const double kn = normalStiffness(ri, rj); // [Pa/m] per area, E / L
+        const double ks = kn * (1.0 / coeffs_.stiffnessRatio); // (as shearStiffness)
+        const double area = bond::area(b.radius);
+        const double inertia = bond::secondMoment(b.radius);
+
+        b.normalForce -= kn * area * vn * historyDt;
+        // Keep the shear force in the current tangent plane, with its length.
+        const double fs2 = b.shearForce.squaredNorm();
+        if (fs2 > 0.0)
+        {
+            b.shearForce -= normal * normal.dot(b.shearForce);
+            const double projected2 = b.shearForce.squaredNorm();
+            if (projected2 > 0.0)
+            {
+                b.shearForce *= std::sqrt(fs2 / projected2);
+            }
+        }
+        b.shearForce -= ks * area * slip * historyDt;
+
+        const Spin<D> turn = relativeSpin * historyDt;
+        double bending = 0.0, twist = 0.0;
+        if constexpr (D == 2)
+        {
+            b.moment -= kn * inertia * turn; // all in-plane turning bends the bond
+            bending = std::abs(b.moment);
+        }
+        else
+        {
+            const double twistTurn = turn.dot(normal);
+            const Vec<D> oldTwist = b.moment.dot(normal) * normal;
+            Vec<D> bend = b.moment - oldTwist;
+            bend -= kn * inertia * (turn - twistTurn * normal);
+            const Vec<D> twistMoment =
+                oldTwist - ks * bond::polarMoment(b.radius) * twistTurn * normal;
+            b.moment = bend + twistMoment;
+            bending = bend.norm();
+            twist = twistMoment.norm();
+        }
+
+        const double sigma = bond::tensileStress(b.normalForce, bending, b.radius);
+        const double tau = bond::shearStress(b.shearForce.norm(), twist, b.radius);
+        if (sigma > b.normalStrength || tau > b.shearStrength)
+        {
+            b.broken = true;
+            b.normalForce = 0.0;
+            b.shearForce.setZero();
+            b.moment = Space<D>::zeroSpin();
+            return false;
+        }
+        return true;
+    }
+
+private:
+    BondParameters coeffs_;
+};
+
+} // namespace dem
