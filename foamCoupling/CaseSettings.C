@@ -18,14 +18,4 @@ const char* name(CouplingMode mode)
     return "unknown";
 }
 
-const char* name(DragModel model)
-{
-    switch (model)
-    {
-    case DragModel::schillerNaumann:
-        return "schillerNaumann";
-    }
-    return "unknown";
-}
-
 } // namespace entrain

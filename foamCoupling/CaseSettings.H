@@ -3,18 +3,23 @@
 // coupling mode, numerics). Free of OpenFOAM types, so that application code and libdem-only
 // helpers (BedSetup.H) can use it; DemDictionary.H fills it from the dictionary.
 //
-// Usage (constant/demProperties; every key is required, the reference case cases/sandBed lists
-// them all; lengths in grain diameters d where marked [d]):
+// Usage (constant/demProperties; the reference case cases/sandBed lists every key, and
+// docs/caseDictionary.md says which are optional; lengths in grain diameters d where marked [d]):
 //   key                      meaning                                            unit
 //   dimension                2 (monolayer of spheres in x-y) or 3               -
 //   particles { ... }        dem::GrainParameters (Bed.H)
-//   contact { model linearSpringDashpot; ... }  dem::ContactParameters (ContactLaw.H)
-//   crust { ...; seed }      dem::CrustParameters (Bed.H, ParallelBond.H); normalStrength and
-//                            shearStrength are (min max) or one number (min = max)
+//   contact { model linearSpringDashpot; linearSpringDashpotCoeffs { ... } }
+//                            the contact law (dem/models/ContactModels.H)
+//   crust { ...; seed; bondModel parallelBond; parallelBondCoeffs { ... } }
+//                            dem::CrustParameters (Bed.H) and the bond law (models/BondModels.H);
+//                            normalStrength and shearStrength are (min max) or one number
 //   bed { ... }              dem::BedParameters (Bed.H)
 //   fluid { density; kinematicViscosity; }                                      kg/m^3, m^2/s
 //   wind { uStar; kappa; roughness; zeroPlaneDepth; dragModel schillerNaumann;
-//          exposureInterval; }    m/s, -, [d], [d], -, DEM steps
+//          turbulence none; exposureInterval; }    m/s, -, [d], [d], -, -, DEM steps
+// A model's coefficients sit in <model>Coeffs; in the flat layout of earlier versions they sit
+// in the model's dictionary itself (contact/friction), which still reads (OpenFOAM's
+// optionalSubDict convention); giving a coefficient in both places is an error.
 //   coupling { mode prescribed|oneWay|twoWay; }   the other keys only with oneWay/twoWay:
 //            { interval; spinUpTime; initialFlow logLaw|fields|spinUp; channelHeight;
 //              maxCourant (optional); }
@@ -25,7 +30,9 @@
 #pragma once
 
 #include "Bed.H"
-#include "ContactLaw.H"
+#include "models/ContactModels.H"
+#include "models/DragModels.H"
+#include "models/TurbulenceModels.H"
 
 #include <cstdint>
 
@@ -38,18 +45,14 @@ struct FluidSettings
     double kinematicViscosity = 1.5e-5; // [m^2/s] nu, Table 1 (its unit there is a typo)
 };
 
-enum class DragModel
-{
-    schillerNaumann // f = 1 + 0.15 Re^0.687 above Re = 1 (paper eq. 3-4)
-};
-
 struct WindSettings
 {
     double uStar = 0.1;            // [m/s] friction velocity u*
     double kappa = 0.4;            // [-] von Karman constant
     double roughness = 1.0 / 30.0; // [d] z0 = d/30
     double zeroPlaneDepth = 0.5;   // [d] p: y0 = surface height - p d (dem::summarise)
-    DragModel dragModel = DragModel::schillerNaumann;
+    dem::DragModel dragModel;        // wind/dragModel (schillerNaumann: paper eq. 3-4)
+    dem::TurbulenceModel turbulence; // wind/turbulence (none: the mean wind)
     int exposureInterval = 10; // [DEM steps] between recomputations of the exposed grains
 };
 
@@ -97,7 +100,7 @@ struct CaseSettings
 {
     int dimension = 2; // 2 or 3
     dem::GrainParameters particles;
-    dem::ContactParameters contact;
+    dem::ContactModel contact; // contact/model and its coefficients
     dem::CrustParameters crust;
     std::uint64_t crustSeed = 1; // crust/seed: draws of the bond strengths
     dem::BedParameters bed;
@@ -122,8 +125,6 @@ struct CaseSettings
 // Every value of the enums, and their dictionary spelling (as written in demProperties).
 constexpr CouplingMode couplingModes[] = {CouplingMode::prescribed, CouplingMode::oneWay,
                                           CouplingMode::twoWay};
-constexpr DragModel dragModels[] = {DragModel::schillerNaumann};
 const char* name(CouplingMode mode);
-const char* name(DragModel model);
 
 } // namespace entrain

@@ -29,15 +29,10 @@ using Keys = std::vector<std::string>;
 
 // The keys of each sub-dictionary, in the order of the reference case.
 const Keys particlesKeys{"diameter", "diameterSpread", "density"};
-const Keys contactKeys{"model",
-                       "normalStiffness",
-                       "tangentialStiffness",
-                       "normalDampingRatio",
-                       "tangentialDampingRatio",
-                       "friction"};
-const Keys crustKeys{"thickness",      "strength",       "bondGap",        "bondToSand",
-                     "freeGrainsOnly", "youngsModulus",  "stiffnessRatio", "normalStrength",
-                     "shearStrength",  "seed"};
+// The keys of the models' own dictionaries are theirs (dem/models/): these are the rest.
+const Keys contactKeys{"model"};
+const Keys crustKeys{"thickness", "strength",       "bondGap", "bondToSand",
+                     "freeGrainsOnly", "seed", "bondModel"};
 const Keys bedKeys{"grains",
                    "length",
                    "height",
@@ -52,8 +47,8 @@ const Keys bedKeys{"grains",
                    "quench",
                    "seed"};
 const Keys fluidKeys{"density", "kinematicViscosity"};
-const Keys windKeys{"uStar",          "kappa",     "roughness",
-                    "zeroPlaneDepth", "dragModel", "exposureInterval"};
+const Keys windKeys{"uStar",          "kappa",     "roughness",        "zeroPlaneDepth",
+                    "dragModel",      "turbulence", "exposureInterval"};
 const Keys couplingKeys{"mode",          "interval",     "spinUpTime",
                         "initialFlow",   "channelHeight", "maxCourant"};
 const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin",       "sleeping",
@@ -63,8 +58,6 @@ const Keys topKeys{"dimension", "particles", "contact",  "crust",   "bed",
                    "fluid",     "wind",      "coupling", "numerics"};
 // Keys that OpenFOAM itself may leave in a dictionary read from a file.
 const Keys ignoredTopKeys{"FoamFile"};
-
-const char* const contactModels[] = {"linearSpringDashpot"};
 
 // The dictionary spellings of every value of an enum (name() of each).
 template <class Enum, std::size_t N> Keys namesOf(const Enum (&values)[N])
@@ -171,15 +164,26 @@ class Section
 public:
     // path: how the messages name a sub-dictionary deeper than the first level
     // ("numerics/sleepingCoeffs"); by default its own name.
+    // checkKeys false: the keys are checked later, with checkKeys(), once a model has said which
+    // it reads.
     Section(const Foam::dictionary& dict, const Keys& keys, const Keys& ignored = {},
-            const std::string& path = "")
+            const std::string& path = "", bool checkNow = true)
         : dict_(dict), keys_(keys), path_(path)
     {
         if (path_.empty() && &dict.topDict() != &dict)
         {
             path_ = dict.dictName();
         }
-        const Foam::wordList present = dict.toc();
+        if (checkNow)
+        {
+            checkKeys(keys, ignored);
+        }
+    }
+
+    // Every key present must be one of keys (or ignored).
+    void checkKeys(const Keys& keys, const Keys& ignored = {}) const
+    {
+        const Foam::wordList present = dict_.toc();
         for (const Foam::word& key : present)
         {
             const std::string k(key);
@@ -195,6 +199,8 @@ public:
             }
         }
     }
+
+    const Foam::dictionary& dictionary() const { return dict_; }
 
     const std::string& path() const { return path_; }
     std::string qualified(const std::string& key) const
@@ -353,13 +359,6 @@ public:
         std::abort(); // not reached: exit(FatalIOError) ends the program
     }
 
-private:
-    const Foam::dictionary& dict_;
-    const Keys& keys_;
-    std::string path_;
-
-    std::string where() const { return path_.empty() ? " at the top level" : " of " + path_; }
-
     // The tokens of a key that must be present and not a sub-dictionary.
     const Foam::tokenList& primitive(const std::string& key, const std::string& expected) const
     {
@@ -382,6 +381,31 @@ private:
         return e->stream();
     }
 
+    // Stops with "Unknown entry" if a present key that is not among known is a likely
+    // misspelling of key (a model asked for key and it is missing).
+    void reportMisspelling(const std::string& key, const Keys& known) const
+    {
+        for (const Foam::word& present : dict_.toc())
+        {
+            const std::string k(present);
+            if (std::find(known.begin(), known.end(), k) == known.end() &&
+                !suggestion(k, {key}).empty())
+            {
+                FatalIOErrorInFunction(dict_)
+                    << "Unknown entry " << qualified(k).c_str() << " in file "
+                    << fileOf(dict_).c_str() << suggestion(k, {key}).c_str() << "."
+                    << Foam::exit(Foam::FatalIOError);
+            }
+        }
+    }
+
+private:
+    const Foam::dictionary& dict_;
+    Keys keys_;
+    std::string path_;
+
+    std::string where() const { return path_.empty() ? " at the top level" : " of " + path_; }
+
     [[noreturn]] void wrongType(const std::string& key, const Foam::tokenList& tokens,
                                 const std::string& expected) const
     {
@@ -390,6 +414,90 @@ private:
         fail(key, "must be " + what + ", got '" + given + "'");
     }
 };
+
+// A model's coefficients read from its dictionary (dem::Coefficients over a Section): records
+// the keys the model asks for, which are then the keys that dictionary may hold.
+class FoamCoefficients : public dem::Coefficients
+{
+public:
+    // known: the keys of the dictionary that are not the model's (in the flat layout)
+    FoamCoefficients(const Section& section, Keys known) : s_(section), known_(std::move(known)) {}
+
+    bool found(const std::string& key) const override
+    {
+        asked_.push_back(key);
+        return s_.dictionary().found(Foam::word(key), Foam::keyType::LITERAL);
+    }
+    double number(const std::string& key) const override
+    {
+        require(key);
+        return s_.number(key);
+    }
+    std::pair<double, double> range(const std::string& key) const override
+    {
+        require(key);
+        return s_.range(key);
+    }
+    std::string path(const std::string& key) const override { return s_.qualified(key); }
+    std::string prefix() const override { return s_.path(); }
+    const Keys& asked() const { return asked_; }
+
+private:
+    const Section& s_;
+    Keys known_;
+    mutable Keys asked_;
+
+    void require(const std::string& key) const
+    {
+        asked_.push_back(key);
+        if (!s_.dictionary().found(Foam::word(key), Foam::keyType::LITERAL))
+        {
+            Keys known = known_;
+            known.insert(known.end(), asked_.begin(), asked_.end());
+            s_.reportMisspelling(key, known);
+        }
+    }
+};
+
+// The model a dictionary selects with key (contact/model, ...), built from its coefficients:
+// <name>Coeffs if the dictionary has it, otherwise the dictionary itself (the flat layout).
+// Adds to ownKeys the keys the model's dictionary may hold beside its own. An unknown name
+// stops with the valid names; fallback (if not empty) is the model when the key is absent.
+template <class Table>
+typename Table::Variant readModel(const Section& parent, const std::string& key, Keys& ownKeys,
+                                  const std::string& fallback = "")
+{
+    const Foam::dictionary& dict = parent.dictionary();
+    const std::string name = !fallback.empty() && !dict.found(Foam::word(key))
+                                 ? fallback
+                                 : Table::names()[parent.choice(key, Table::names())];
+    const std::string coeffsName = name + "Coeffs";
+    const Foam::dictionary* sub = dict.findDict(Foam::word(coeffsName), Foam::keyType::LITERAL);
+    ownKeys.push_back(coeffsName);
+    const Section where(sub ? *sub : dict, {}, {},
+                        sub ? parent.qualified(coeffsName) : parent.path(), false);
+    FoamCoefficients coeffs(where, sub ? Keys{} : ownKeys);
+    typename Table::Variant model;
+    where.check([&] { model = Table::read(parent.qualified(key), name, coeffs); });
+    if (!sub)
+    {
+        ownKeys.insert(ownKeys.end(), coeffs.asked().begin(), coeffs.asked().end());
+        return model;
+    }
+    where.checkKeys(coeffs.asked());
+    for (const std::string& k : coeffs.asked())
+    {
+        if (dict.found(Foam::word(k), Foam::keyType::LITERAL))
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry " << parent.qualified(k).c_str() << " in file "
+                << fileOf(dict).c_str() << " is also given as " << where.qualified(k).c_str()
+                << ": keep one (the model's coefficients belong in " << coeffsName.c_str()
+                << ")" << Foam::exit(Foam::FatalIOError);
+        }
+    }
+    return model;
+}
 
 // Throws InputError unless 0 < value <= 1 (a fraction of a stable limit).
 void requireFraction(const std::string& key, double value)
@@ -441,57 +549,45 @@ dem::GrainParameters readGrainParameters(const Foam::dictionary& particles)
     return g;
 }
 
-dem::ContactParameters readContactParameters(const Foam::dictionary& contact)
+dem::ContactModel readContactModel(const Foam::dictionary& contact)
 {
-    const Section s(contact, contactKeys);
-    s.choice("model", Keys(std::begin(contactModels), std::end(contactModels)));
-    dem::ContactParameters c;
-    c.normalStiffness = s.number("normalStiffness");
-    c.tangentialStiffness = s.number("tangentialStiffness");
-    c.normalDampingRatio = s.number("normalDampingRatio");
-    c.tangentialDampingRatio = s.number("tangentialDampingRatio");
-    c.friction = s.number("friction");
-    s.check(
-        [&]
-        {
-            c.validate(s.path());
-            // libdem accepts ks = 0 (no tangential spring); in a case file it is a mistake.
-            dem::requirePositive(s.qualified("tangentialStiffness"), c.tangentialStiffness);
-        });
-    return c;
+    const Section s(contact, contactKeys, {}, "", false);
+    Keys keys = contactKeys;
+    const dem::ContactModel model = readModel<dem::ContactModels>(s, "model", keys);
+    s.checkKeys(keys);
+    if (const auto* law = std::get_if<dem::LinearSpringDashpot>(&model.variant()))
+    {
+        // libdem accepts ks = 0 (no tangential spring); in a case file it is a mistake.
+        const std::string prefix =
+            contact.found("linearSpringDashpotCoeffs") ? "contact/linearSpringDashpotCoeffs"
+                                                      : "contact";
+        s.check([&] { dem::requirePositive(prefix + "/tangentialStiffness",
+                                           law->coeffs().tangentialStiffness); });
+    }
+    return model;
 }
 
 dem::CrustParameters readCrustParameters(const Foam::dictionary& crust, std::uint64_t& seed)
 {
-    const Section s(crust, crustKeys);
+    const Section s(crust, crustKeys, {}, "", false);
+    Keys keys = crustKeys;
     dem::CrustParameters c;
+    // optional: parallelBond, the paper's, when the key is absent
+    c.bond = readModel<dem::BondModels>(s, "bondModel", keys, dem::ParallelBond::typeName);
+    s.checkKeys(keys);
     c.thickness = s.number("thickness");
     c.strength = s.number("strength");
     c.bondGap = s.number("bondGap");
     // optional, off by default: the dictionaries written before it keep their meaning
     c.bondToSand = crust.found("bondToSand") && s.flag("bondToSand");
     c.freeGrainsOnly = crust.found("freeGrainsOnly") && s.flag("freeGrainsOnly");
-    c.bond.youngsModulus = s.number("youngsModulus");
-    c.bond.stiffnessRatio = s.number("stiffnessRatio");
-    std::tie(c.bond.normalStrengthMin, c.bond.normalStrengthMax) = s.range("normalStrength");
-    std::tie(c.bond.shearStrengthMin, c.bond.shearStrengthMax) = s.range("shearStrength");
     seed = static_cast<std::uint64_t>(s.integer("seed", 0, maxSeed));
     s.check(
         [&]
         {
-            for (const auto& [key, lower, upper] :
-                 {std::tuple("normalStrength", c.bond.normalStrengthMin, c.bond.normalStrengthMax),
-                  std::tuple("shearStrength", c.bond.shearStrengthMin, c.bond.shearStrengthMax)})
-            {
-                if (lower > upper)
-                {
-                    std::ostringstream msg;
-                    msg << "must be a range (min max) with min <= max, got (" << lower << " "
-                        << upper << ")";
-                    throw dem::InputError(s.qualified(key), msg.str());
-                }
-            }
-            c.validate(s.path());
+            dem::requireInRange(s.qualified("thickness"), c.thickness, 0.0, HUGE_VAL);
+            dem::requireInRange(s.qualified("strength"), c.strength, 0.0, HUGE_VAL);
+            dem::requireInRange(s.qualified("bondGap"), c.bondGap, 0.0, 1.0);
         });
     return c;
 }
@@ -534,13 +630,18 @@ FluidSettings readFluidSettings(const Foam::dictionary& fluid)
 
 WindSettings readWindSettings(const Foam::dictionary& wind)
 {
-    const Section s(wind, windKeys);
+    const Section s(wind, windKeys, {}, "", false);
+    Keys keys = windKeys;
     WindSettings w;
+    w.dragModel = readModel<dem::DragModels>(s, "dragModel", keys);
+    // optional: none, the mean wind, when the key is absent
+    w.turbulence = readModel<dem::TurbulenceModels>(s, "turbulence", keys,
+                                                    dem::NoTurbulence::typeName);
+    s.checkKeys(keys);
     w.uStar = s.number("uStar");
     w.kappa = s.number("kappa");
     w.roughness = s.number("roughness");
     w.zeroPlaneDepth = s.number("zeroPlaneDepth");
-    w.dragModel = dragModels[s.choice("dragModel", namesOf(dragModels))];
     w.exposureInterval = static_cast<int>(s.integer("exposureInterval", 1, 1000000));
     s.check(
         [&]
@@ -621,7 +722,7 @@ CaseSettings readCaseSettings(const Foam::dictionary& demProperties)
     CaseSettings c;
     c.dimension = readDimension(demProperties);
     c.particles = readGrainParameters(top.dict("particles", particlesKeys));
-    c.contact = readContactParameters(top.dict("contact", contactKeys));
+    c.contact = readContactModel(top.dict("contact", contactKeys));
     c.crust = readCrustParameters(top.dict("crust", crustKeys), c.crustSeed);
     c.bed = readBedParameters(top.dict("bed", bedKeys));
     c.fluid = readFluidSettings(top.dict("fluid", fluidKeys));

@@ -1,5 +1,5 @@
 // Reading constant/demProperties (an OpenFOAM dictionary) into CaseSettings, strictly: every key
-// is required, a key that a sub-dictionary does not know is an error that lists the known ones, a
+// is required unless docs/caseDictionary.md says it is optional, a key that a sub-dictionary does not know is an error that lists the known ones, a
 // model or mode name must be one of the valid names, every value must have the right type and be
 // finite, and libdem's validate() checks the ranges. Each of these stops with a FatalIOError
 // naming the file, the key as `sub-dictionary/key` and what is allowed (DESIGN §8), never with a
@@ -25,13 +25,14 @@ CaseSettings readCaseSettings(const Foam::dictionary& demProperties);
 // dimension, which is a top-level key. All stop with a FatalIOError on bad input.
 int readDimension(const Foam::dictionary& demProperties);
 dem::GrainParameters readGrainParameters(const Foam::dictionary& particles);
-dem::ContactParameters readContactParameters(const Foam::dictionary& contact);
+// contact/model and its coefficients (a model reads its own: dem/models/).
+dem::ContactModel readContactModel(const Foam::dictionary& contact);
 // crust/seed is returned through seed (libdem's CrustParameters has no seed of its own).
 dem::CrustParameters readCrustParameters(const Foam::dictionary& crust, std::uint64_t& seed);
 dem::BedParameters readBedParameters(const Foam::dictionary& bed);
 FluidSettings readFluidSettings(const Foam::dictionary& fluid);
 WindSettings readWindSettings(const Foam::dictionary& wind);
-CouplingMode readCouplingMode(const Foam::dictionary& coupling);
+CouplingSettings readCouplingSettings(const Foam::dictionary& coupling);
 NumericsSettings readNumericsSettings(const Foam::dictionary& numerics);
 
 // Reports a libdem InputError (whose key is `sub-dictionary/key`, e.g. "bed/grains") as a

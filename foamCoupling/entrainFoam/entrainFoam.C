@@ -18,12 +18,14 @@
 //                  the mesh decomposed into the same slabs; one set of outputs (docs/parallel.md)
 //
 // coupling/mode prescribed is the paper's log-law wind; oneWay and twoWay solve the wind above the
-// bed with OpenFOAM (CoupledRun.H, docs/coupling.md).
+// bed with OpenFOAM (SolvedWind.H, docs/coupling.md). Every mode runs through the one time loop
+// below, with the wind behind WindSource (WindSource.H).
 
 #include "BedSetup.H"
 #include "DemDictionary.H"
 #include "Entrainment.H"
-#include "CoupledRun.H"
+#include "SolvedWind.H"
+#include "WindSource.H"
 #include "EntrainmentOutput.H"
 #include "RunOutput.H"
 #include "TextOutput.H"
@@ -50,166 +52,242 @@ using entrain::Ranks;
 using entrain::format;
 using entrain::secondsSince;
 
-template <int D>
-void run(const entrain::CaseSettings& s, const std::string& caseDir, double endTime, long stopAfter,
-         double vtkInterval, bool restart)
+// What the command line and system/controlDict say about the run.
+struct RunOptions
 {
-    using Foam::endl;
-    using Foam::Info;
-    using Foam::nl;
-    const std::string bedPath = caseDir + "/constant/bed.dat";
+    std::string caseDir;      // the case, also in a parallel run
+    double endTime = 0.0;     // [s] the observation window
+    long stopAfter = 0;       // stop at this take-off (0: run to endTime)
+    double vtkInterval = 0.0; // [s] of simulated time between VTK files (0: none)
+    bool restart = false;
+    bool spinUpOnly = false;
+};
+
+// The case's bed with its crust, or a restart's state; prints its figures.
+template <int D>
+dem::Simulation<D> loadBed(const entrain::CaseSettings& s, const RunOptions& o,
+                           const entrain::Output<D>& output, dem::BedSummary& bed)
+{
+    const std::string bedPath = o.caseDir + "/constant/bed.dat";
     if (!Foam::isFile(bedPath))
     {
         throw dem::BedFileError(bedPath, "does not exist: run createBed first (the case's "
                                          "Allrun does)");
     }
-    entrain::Output<D> output(caseDir, vtkInterval, s);
-    if (restart && !Foam::isFile(output.statePath()))
+    if (o.restart && !Foam::isFile(output.statePath()))
     {
         throw dem::BedFileError(output.statePath(), "does not exist: nothing to restart from "
                                                     "(a run writes it every writeInterval)");
     }
     dem::Simulation<D> sim =
-        restart ? dem::readBed<D>(output.statePath(), s.contact, entrain::engineSettings<D>(s))
-                : entrain::loadSandBed<D>(bedPath, s);
-    dem::BedSummary bed = restart ? dem::summarise(sim, s.particles.diameter, s.wind.zeroPlaneDepth)
-                                  : entrain::installCaseCrust(sim, s);
-    Info << "Bed: " << bed.grains << " grains, surface " << format(bed.surfaceHeight).c_str()
-         << " m, zero plane " << format(bed.zeroPlane).c_str() << " m";
+        o.restart ? dem::readBed<D>(output.statePath(), s.contact, entrain::engineSettings<D>(s))
+                  : entrain::loadSandBed<D>(bedPath, s);
+    bed = o.restart ? dem::summarise(sim, s.particles.diameter, s.wind.zeroPlaneDepth)
+                    : entrain::installCaseCrust(sim, s);
+    Foam::Info << "Bed: " << bed.grains << " grains, surface "
+               << format(bed.surfaceHeight).c_str() << " m, zero plane "
+               << format(bed.zeroPlane).c_str() << " m";
     if (bed.bonds > 0)
     {
-        Info << "; crust CT = " << s.crust.thickness << " D, CS = " << s.crust.strength
-             << " G: " << bed.crustGrains << " grains, " << bed.bonds
-             << " bonds, r_b = " << format(bed.bondRadius).c_str() << " m";
+        Foam::Info << "; crust CT = " << s.crust.thickness << " D, CS = " << s.crust.strength
+                   << " G: " << bed.crustGrains << " grains, " << bed.bonds
+                   << " bonds, r_b = " << format(bed.bondRadius).c_str() << " m";
     }
-    Info << endl;
+    Foam::Info << Foam::endl;
+    return sim;
+}
 
-    dem::WindDrag<D> drag = entrain::caseWindDrag(s, bed.zeroPlane, sim.box());
-    dem::LogLawWind wind = drag.wind();
-    dem::EntrainmentMonitor<D> monitor(bed.surfaceHeight, s.crust.freeGrainsOnly);
-    if (restart)
+template <int D>
+void printRanks(const Ranks<D>& ranks, const dem::Simulation<D>& sim, const entrain::CaseSettings& s)
+{
+    if (!ranks.parallel())
     {
-        // The surface and zero plane of the run's start, not of the bed as it is now.
-        bed.zeroPlane = output.restore(sim, drag, monitor, bed.surfaceHeight);
-        wind.zeroPlane = bed.zeroPlane;
-        drag.setWind(wind);
-        Info << "Restarting at t = " << format(sim.time()).c_str() << " s (step " << sim.steps()
-             << ") with " << monitor.events().size() << " grains entrained so far" << endl;
+        return;
     }
-    sim.addForceHook([&](dem::Simulation<D>& sm) { drag.apply(sm); });
+    const int alongX = ranks.count() / s.numerics.slabsAlongZ;
+    const double d = s.particles.diameter;
+    Foam::Info << "Parallel: " << ranks.count() << " ranks, " << alongX << " slabs of "
+               << format(sim.box().length[0] / alongX / d, 4).c_str() << " d along x";
+    if (s.numerics.slabsAlongZ > 1)
+    {
+        Foam::Info << " by " << s.numerics.slabsAlongZ << " of "
+                   << format(sim.box().length[dem::spanwiseAxis] / s.numerics.slabsAlongZ / d, 4)
+                          .c_str()
+                   << " d along z";
+    }
+    Foam::Info << Foam::endl;
+}
 
-    const double limit = sim.criticalTimeStep(); // of all grains, before they are decomposed
-    sim.setTimeStep(s.numerics.timeStepFactor * limit);
-    if (!restart)
-    {
-        sim.setTime(0.0, 0); // the wind starts at t = 0
-    }
-    Info << "Wind: log law, u* = " << wind.uStar << " m/s, z0 = " << format(wind.roughness).c_str()
-         << " m; DEM step " << format(sim.timeStep()).c_str() << " s (" << s.numerics.timeStepFactor
-         << " of the stable limit " << format(limit).c_str() << " s, stiffness scale "
-         << s.numerics.stiffnessScale << "); window " << endTime << " s" << endl;
-    Ranks<D> ranks(sim, s.numerics.slabsAlongZ, s.numerics.balanceSlabs);
-    ranks.requireOwnBonds(s.crust.freeGrainsOnly);
-    if (ranks.parallel())
-    {
-        const int alongX = ranks.count() / s.numerics.slabsAlongZ;
-        Info << "Parallel: " << ranks.count() << " ranks, " << alongX << " slabs of "
-             << format(sim.box().length[0] / alongX / s.particles.diameter, 4).c_str()
-             << " d along x";
-        if (s.numerics.slabsAlongZ > 1)
-        {
-            Info << " by " << s.numerics.slabsAlongZ << " of "
-                 << format(sim.box().length[dem::spanwiseAxis] / s.numerics.slabsAlongZ /
-                               s.particles.diameter,
-                           4)
-                        .c_str()
-                 << " d along z";
-        }
-        Info << endl;
-        if (!ranks.master())
-        {
-            monitor.events().clear(); // a restart's past events are the master's to keep
-        }
-    }
+// The parts of a run that the time loop and the closing outputs share.
+template <int D> struct Run
+{
+    const entrain::CaseSettings& s;
+    const RunOptions& o;
+    dem::Simulation<D>& sim;
+    entrain::WindSource<D>& wind;
+    dem::WindDrag<D>& drag;
+    dem::EntrainmentMonitor<D>& monitor;
+    entrain::Output<D>& output;
+    Ranks<D>& ranks;
+    const dem::BedSummary& bed;
+};
 
-    const Clock::time_point start = Clock::now();
-    const double cpuStart = entrain::cpuSeconds();
+// The observation window in wind steps of stepsPerWindStep() DEM steps each; returns whether
+// -stopAfter ended it early.
+template <int D> bool timeLoop(Run<D>& r, Clock::time_point start)
+{
+    const int n = r.wind.stepsPerWindStep();
+    const double windStep = n * r.sim.timeStep();
+    const long windSteps = static_cast<long>(std::ceil(r.o.endTime / windStep - 1e-9));
+    const long firstStep = n == 1 ? r.sim.steps() : std::lround(r.sim.time() / windStep);
+    const long firstDemStep = r.sim.steps();
     Clock::time_point lastReport = start;
-    const long totalSteps = static_cast<long>(std::ceil(endTime / sim.timeStep() - 1e-9));
     bool stoppedEarly = false;
-    const long firstStep = sim.steps();
-    for (long step = firstStep; step < totalSteps; ++step)
+    for (long k = firstStep; k < windSteps && !stoppedEarly; ++k)
     {
-        if (step == 0)
+        r.wind.beforeSteps(r.sim, r.drag);
+        for (int sub = 0; sub < n; ++sub)
         {
-            output.maybeWrite(sim, ranks, drag, monitor, bed.zeroPlane, true); // as the wind starts
+            r.sim.step();
+            const bool found = r.monitor.check(r.sim) > 0;
+            if (r.o.stopAfter > 0 && r.ranks.any(found) &&
+                static_cast<long>(r.ranks.sum(r.monitor.events().size())) >= r.o.stopAfter)
+            {
+                stoppedEarly = k + 1 < windSteps || sub + 1 < n;
+                break;
+            }
         }
-        sim.step();
-        output.maybeWrite(sim, ranks, drag, monitor, bed.zeroPlane);
-        const bool found = monitor.check(sim) > 0;
-        if (stopAfter > 0 && ranks.any(found) &&
-            static_cast<long>(ranks.sum(monitor.events().size())) >= stopAfter)
-        {
-            stoppedEarly = step + 1 < totalSteps;
-            break;
-        }
-        if ((step & 1023) == 0 &&
-            ranks.any(Clock::now() - lastReport > std::chrono::seconds(10)))
+        r.wind.afterSteps(r.sim, r.ranks);
+        r.wind.write(r.output, r.sim, r.ranks, r.drag, r.monitor, r.bed.zeroPlane, false);
+        // (a clock check every step would be a collective call per DEM step)
+        const bool check = n > 1 || (k & 1023) == 0;
+        if (check && r.ranks.any(Clock::now() - lastReport > std::chrono::seconds(10)))
         {
             lastReport = Clock::now();
             const double wall = secondsSince(start);
-            const double done = sim.time() / endTime;
-            const std::size_t airborne = ranks.sum(monitor.airborne(sim));
-            const std::size_t entrained = ranks.sum(monitor.events().size());
-            const std::size_t broken = ranks.bondsBroken();
-            Info << "t = " << format(sim.time()).c_str() << " s (" << format(100 * done, 3).c_str()
-                 << " %), ETA " << format(wall / done * (1 - done), 3).c_str() << " s, airborne "
-                 << airborne << ", entrained " << entrained << ", bonds broken " << broken;
-            if (sim.sleeping().enabled)
+            const double done = r.sim.time() / r.o.endTime;
+            const std::size_t airborne = r.ranks.sum(r.monitor.airborne(r.sim));
+            const std::size_t entrained = r.ranks.sum(r.monitor.events().size());
+            const std::size_t broken = r.ranks.bondsBroken();
+            const std::string wind = r.wind.progress();
+            Foam::Info << "t = " << format(r.sim.time()).c_str() << " s ("
+                       << format(100 * done, 3).c_str() << " %), ETA "
+                       << format(wall / done * (1 - done), 3).c_str() << " s, airborne "
+                       << airborne << ", entrained " << entrained << ", bonds broken " << broken;
+            if (!wind.empty())
             {
-                Info << ", asleep " << sim.sleepingGrains();
+                Foam::Info << ", " << wind.c_str();
             }
-            Info << ", " << format((sim.steps() - firstStep) / wall, 3).c_str() << " steps/s"
-                 << endl;
+            if (r.sim.sleeping().enabled)
+            {
+                Foam::Info << ", asleep " << r.sim.sleepingGrains();
+            }
+            Foam::Info << ", " << format((r.sim.steps() - firstDemStep) / wall, 3).c_str()
+                       << " steps/s" << Foam::endl;
         }
     }
+    return stoppedEarly;
+}
 
-    output.maybeWrite(sim, ranks, drag, monitor, bed.zeroPlane, true);
-    entrain::RunFigures f = entrain::runFigures(sim, bed, s, wind.uStar, secondsSince(start),
-                                                stoppedEarly);
-    f.bondsBroken = ranks.bondsBroken();
-    f.wallTime = ranks.max(f.wallTime);
-    f.cpuTime = ranks.max(entrain::cpuSeconds() - cpuStart);
-    const std::vector<dem::TakeoffEvent<D>> events = ranks.allEvents(monitor.events());
-    const std::string out = caseDir + "/postProcessing/entrainment";
-    if (ranks.master())
+// takeoff.csv, summary.json and the closing lines.
+template <int D>
+void finish(Run<D>& r, Clock::time_point start, double cpuStart, long firstDemStep,
+            bool stoppedEarly)
+{
+    using Foam::endl;
+    using Foam::Info;
+    r.wind.write(r.output, r.sim, r.ranks, r.drag, r.monitor, r.bed.zeroPlane, true);
+    entrain::RunFigures f = entrain::runFigures(r.sim, r.bed, r.s, r.s.wind.uStar,
+                                                secondsSince(start), stoppedEarly);
+    f.bondsBroken = r.ranks.bondsBroken();
+    f.wallTime = r.ranks.max(f.wallTime);
+    f.cpuTime = r.ranks.max(entrain::cpuSeconds() - cpuStart);
+    r.wind.addFigures(f, r.ranks);
+    const std::vector<dem::TakeoffEvent<D>> events = r.ranks.allEvents(r.monitor.events());
+    const std::string out = r.o.caseDir + "/postProcessing/entrainment";
+    if (r.ranks.master())
     {
         Foam::mkDir(out);
         entrain::writeTakeoffCsv<D>(out + "/takeoff.csv", events);
         entrain::writeRunSummary<D>(out + "/summary.json", events, f);
     }
-    const std::string load = ranks.loadReport(secondsSince(start));
+    const std::string load = r.ranks.loadReport(f.wallTime);
     if (!load.empty())
     {
-        Info << "Load per rank:" << nl << load.c_str();
+        Info << "Load per rank:" << Foam::nl << load.c_str();
     }
-    Info << "Entrained " << events.size() << " grains in " << format(sim.time()).c_str() << " s";
+    const long steps = r.sim.steps() - firstDemStep;
+    Info << "Entrained " << events.size() << " grains in " << format(r.sim.time()).c_str()
+         << " s";
     if (!events.empty())
     {
         Info << ", response time " << format(events.front().time).c_str() << " s";
     }
-    Info << ", bonds broken " << f.bondsBroken << "; wall time "
-         << format(f.wallTime, 3).c_str() << " s ("
-         << format((sim.steps() - firstStep) / f.wallTime, 3).c_str() << " steps/s, "
-         << format((sim.steps() - firstStep) * double(bed.grains) / f.wallTime, 3).c_str()
-         << " particle-steps/s)" << endl;
-    if (sim.sleeping().enabled)
+    Info << ", bonds broken " << f.bondsBroken << "; wall time " << format(f.wallTime, 3).c_str()
+         << " s (" << format(steps / f.wallTime, 3).c_str() << " steps/s, "
+         << format(steps * double(r.bed.grains) / f.wallTime, 3).c_str() << " particle-steps/s)"
+         << endl;
+    r.wind.report();
+    if (r.sim.sleeping().enabled)
     {
-        Info << "Sleeping grains: " << sim.sleepingGrains() << " of " << sim.ownedGrains()
-             << " asleep at the end; " << sim.fallsAsleep() << " fell asleep, " << sim.wakeUps()
-             << " woke up" << endl;
+        Info << "Sleeping grains: " << r.sim.sleepingGrains() << " of " << r.sim.ownedGrains()
+             << " asleep at the end; " << r.sim.fallsAsleep() << " fell asleep, "
+             << r.sim.wakeUps() << " woke up" << endl;
     }
-    Info << "Wrote " << out.c_str() << "/takeoff.csv and summary.json" << endl;
+    Info << "Wrote " << out.c_str() << "/" << r.wind.outputs().c_str() << endl;
+}
+
+// One run, whatever the wind (coupling/mode): the bed, the wind source, the drag and the
+// monitor of take-offs, the time loop, the outputs.
+template <int D>
+void run(const entrain::CaseSettings& s, const RunOptions& o, Foam::Time& runTime)
+{
+    entrain::Output<D> output(o.caseDir, o.vtkInterval, s);
+    const std::unique_ptr<entrain::WindSource<D>> wind =
+        entrain::makeWindSource<D>(s, o.caseDir, runTime, o.spinUpOnly);
+    wind->prepare(o.restart);
+    dem::BedSummary bed;
+    dem::Simulation<D> sim = loadBed<D>(s, o, output, bed);
+
+    dem::WindDrag<D> drag = entrain::caseWindDrag(s, bed.zeroPlane, sim.box());
+    dem::EntrainmentMonitor<D> monitor(bed.surfaceHeight, s.crust.freeGrainsOnly);
+    if (o.restart)
+    {
+        // The surface and zero plane of the run's start, not of the bed as it is now.
+        bed.zeroPlane = output.restore(sim, drag, monitor, bed.surfaceHeight);
+        dem::LogLawWind logLaw = drag.wind();
+        logLaw.zeroPlane = bed.zeroPlane;
+        drag.setWind(logLaw);
+        Foam::Info << "Restarting at t = " << format(sim.time()).c_str() << " s (step "
+                   << sim.steps() << ") with " << monitor.events().size()
+                   << " grains entrained so far" << Foam::endl;
+    }
+    wind->attach(sim, bed, drag, o.restart);
+    sim.addForceHook([&](dem::Simulation<D>& sm) { drag.apply(sm); });
+    wind->setTimeStep(sim, sim.criticalTimeStep()); // of all grains, before they are decomposed
+
+    Ranks<D> ranks(sim, s.numerics.slabsAlongZ, s.numerics.balanceSlabs);
+    ranks.requireOwnBonds(s.crust.freeGrainsOnly);
+    printRanks(ranks, sim, s);
+    if (ranks.parallel() && !ranks.master())
+    {
+        monitor.events().clear(); // a restart's past events are the master's to keep
+    }
+    const Clock::time_point start = Clock::now();
+    const double cpuStart = entrain::cpuSeconds();
+    if (!wind->spinUp(sim, ranks, drag, output, o.restart))
+    {
+        return; // -spinUpOnly
+    }
+    Foam::Info << "Observation window " << o.endTime << " s" << Foam::endl;
+    Run<D> r{s, o, sim, *wind, drag, monitor, output, ranks, bed};
+    const long firstDemStep = sim.steps();
+    if (!o.restart)
+    {
+        wind->write(output, sim, ranks, drag, monitor, bed.zeroPlane, true); // as the wind starts
+    }
+    const bool stoppedEarly = timeLoop(r, start);
+    finish(r, start, cpuStart, firstDemStep, stoppedEarly);
 }
 
 } // namespace
@@ -269,43 +347,29 @@ int main(int argc, char* argv[])
             << "endTime in file " << runTime.controlDict().name().c_str()
             << " must be > 0 (the observation window in s), got " << endTime << exit(FatalIOError);
     }
-    const std::string caseDir = runTime.globalPath(); // the case, also in a parallel run
+    RunOptions options;
+    options.caseDir = runTime.globalPath();
+    options.endTime = endTime;
+    options.stopAfter = stopAfter;
     // Grains and bonds are written for ParaView every writeInterval of simulated time [s].
-    const double vtkInterval =
+    options.vtkInterval =
         args.found("noVTK") ? 0.0 : runTime.controlDict().getOrDefault<scalar>("writeInterval", 0);
+    options.restart = args.found("restart");
+    options.spinUpOnly = args.found("spinUpOnly");
+    const std::string& caseDir = options.caseDir;
     try
     {
         if (fluidOnly)
         {
             entrain::runFluidOnly(settings, runTime);
         }
-        else if (settings.coupling.coupled() && settings.dimension == 2)
-        {
-            entrain::CoupledRun<2> coupled(settings, caseDir, runTime, endTime, stopAfter,
-                                           vtkInterval, args.found("restart"));
-            if (args.found("spinUpOnly"))
-            {
-                coupled.stopAfterSpinUp();
-            }
-            coupled.run();
-        }
-        else if (settings.coupling.coupled())
-        {
-            entrain::CoupledRun<3> coupled(settings, caseDir, runTime, endTime, stopAfter,
-                                           vtkInterval, args.found("restart"));
-            if (args.found("spinUpOnly"))
-            {
-                coupled.stopAfterSpinUp();
-            }
-            coupled.run();
-        }
         else if (settings.dimension == 2)
         {
-            run<2>(settings, caseDir, endTime, stopAfter, vtkInterval, args.found("restart"));
+            run<2>(settings, options, runTime);
         }
         else
         {
-            run<3>(settings, caseDir, endTime, stopAfter, vtkInterval, args.found("restart"));
+            run<3>(settings, options, runTime);
         }
     }
     catch (const dem::InputError& error)
