@@ -1,0 +1,130 @@
+"""Case folders and the solver: the project's paths and run-time environment, copies of a case
+for one run (a trial), and launching entrainFoam (serial or under mpirun) and the other tools
+with their output in log files."""
+import csv
+import os
+import shutil
+import subprocess
+import time
+from pathlib import Path
+
+from . import dictionary
+from .files import read_json
+from .statistics import mean_sd_sem
+
+UTILITIES = Path(__file__).resolve().parent.parent
+ROOT = UTILITIES.parent
+BUILD_BIN = ROOT / "build" / "bin"
+ENTRAIN_FOAM = str(BUILD_BIN / "entrainFoam")
+
+
+def setup_environment():
+    """OpenFOAM's tools need WM_PROJECT_DIR; the project's own tools are found in build/bin."""
+    os.environ.setdefault("WM_PROJECT_DIR", dictionary.FOAM_PROJECT_DIR)
+    os.environ["PATH"] = str(BUILD_BIN) + os.pathsep + os.environ.get("PATH", "")
+
+
+def end_time(case):
+    """endTime of system/controlDict [s]: the observation window of one run."""
+    return dictionary.get_number(Path(case) / "system" / "controlDict", "endTime")
+
+
+def starts_from_spin_up(entries):
+    return dictionary.lookup(entries, "coupling/initialFlow") == "spinUp"
+
+
+def mpi_runner(ranks, solver):
+    """`mpirun -np N solver -parallel`, with what Open MPI needs on a small machine and as root."""
+    launcher = ["mpirun", "-np", str(ranks), "--oversubscribe"]
+    if hasattr(os, "geteuid") and os.geteuid() == 0:
+        launcher.append("--allow-run-as-root")
+    return launcher + solver + ["-parallel"]
+
+
+def _link_processors(case, trial, spin_up):
+    """A decomposed coupled case: each processor's mesh (and spin-up) linked, its fields copied."""
+    for proc in sorted(case.glob("processor[0-9]*")):
+        (trial / proc.name / "constant").mkdir(parents=True)
+        for name in ("polyMesh", "spinUp"):
+            f = proc / "constant" / name
+            if f.is_dir() and (name == "polyMesh" or spin_up):
+                os.symlink(f.resolve(), trial / proc.name / "constant" / name)
+        if (proc / "0").is_dir():
+            shutil.copytree(proc / "0", trial / proc.name / "0")
+
+
+def make_trial(case, trials, u):
+    """trials/uStar_<u>: a copy of the case at u* = u. The bed file, the mesh and a spun-up flow
+    are linked (large, read only), the rest copied."""
+    case = Path(case)
+    trial = Path(trials) / ("uStar_%.6f" % u)
+    if trial.exists():
+        shutil.rmtree(trial)
+    (trial / "constant").mkdir(parents=True)
+    spin_up = starts_from_spin_up(dictionary.read(case / "constant" / "demProperties"))
+    for f in (case / "constant").iterdir():
+        if f.name == "bed.dat":
+            os.symlink(f.resolve(), trial / "constant" / f.name)
+        elif f.name == "polyMesh" and f.is_dir():
+            os.symlink(f.resolve(), trial / "constant" / f.name)
+        elif f.name == "spinUp" and f.is_dir() and spin_up:
+            # shared, read only: a trial that spins up from the log law writes its own
+            os.symlink(f.resolve(), trial / "constant" / f.name)
+        elif f.is_file():
+            shutil.copy2(f, trial / "constant" / f.name)
+    shutil.copytree(case / "system", trial / "system")
+    if (case / "0").is_dir():
+        shutil.copytree(case / "0", trial / "0")
+    _link_processors(case, trial, spin_up)
+    dictionary.set_entry(trial / "constant" / "demProperties", "wind/uStar", repr(u))
+    return trial
+
+
+def launch(trial, u, runner, stop_after=1):
+    """Runs the solver on a trial folder (log.entrainFoam), ended at the stop_after-th take-off
+    (0: at endTime); a failed run raises RuntimeError with the log's last lines."""
+    with open(trial / "log.entrainFoam", "w") as out:
+        command = runner + ["-case", str(trial), "-stopAfter", str(stop_after), "-noVTK"]
+        rc = subprocess.run(command, stdout=out, stderr=subprocess.STDOUT).returncode
+    if rc != 0:
+        tail = (trial / "log.entrainFoam").read_text().splitlines()[-15:]
+        raise RuntimeError("trial u* = %g failed (exit %d), %s/log.entrainFoam ends:\n%s"
+                           % (u, rc, trial, "\n".join(tail)))
+
+
+def run_trial(case, trials, u, runner, stop_after=1):
+    """One run of the case at u*: its entrainment count, response time and wall time."""
+    trial = make_trial(case, trials, u)
+    start = time.time()
+    launch(trial, u, runner, stop_after)
+    summary = read_json(trial / "postProcessing" / "entrainment" / "summary.json")
+    if summary is None:
+        raise RuntimeError("trial u* = %g wrote no postProcessing/entrainment/summary.json (%s)"
+                           % (u, trial))
+    return dict(uStar=u, entrained=int(summary["entrained"]),
+                responseTime=summary["responseTime"], wall=time.time() - start, trial=trial)
+
+
+def run_logged(command, cwd, log_name):
+    """Runs a command with its output in cwd/log_name; a failure raises with the log's end."""
+    log_path = Path(cwd) / log_name
+    with open(log_path, "w") as out:
+        rc = subprocess.run(command, cwd=cwd, stdout=out, stderr=subprocess.STDOUT).returncode
+    if rc != 0:
+        tail = "\n".join(log_path.read_text().splitlines()[-12:])
+        raise RuntimeError("%s failed (exit %d); %s ends:\n%s"
+                           % (Path(command[0]).name, rc, log_path, tail))
+    return log_path.read_text()
+
+
+def takeoff_statistics(takeoff_csv):
+    """A run's take-off events (postProcessing/entrainment/takeoff.csv): their count, those of
+    the crust, and the mean, standard deviation and standard error of the velocities and angle."""
+    takeoff_csv = Path(takeoff_csv)
+    rows = list(csv.DictReader(takeoff_csv.open())) if takeoff_csv.is_file() else []
+    stats = dict(events=len(rows), crustEvents=sum(r["group"] == "crust" for r in rows))
+    for column, name in (("ux", "Ux"), ("uy", "Uy"), ("angleDeg", "AngleDeg"),
+                         ("speed", "Speed")):
+        mean, sd, sem = mean_sd_sem([float(r[column]) for r in rows])
+        stats["mean" + name], stats["sd" + name], stats["sem" + name] = mean, sd, sem
+    return stats

@@ -1,0 +1,342 @@
+"""The tools' plots, drawn with matplotlib's Agg backend (no display needed). Each function
+writes one PNG, or says why it cannot when matplotlib is missing."""
+import math
+from pathlib import Path
+
+import numpy as np
+
+
+def pyplot(what):
+    """matplotlib.pyplot on the Agg backend, or None (with a message) when it is not installed."""
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print("matplotlib is missing: no %s (utilities/installDependencies installs it)" % what,
+              flush=True)
+        return None
+    return plt
+
+
+def response_time(results, threshold, out_png, window):
+    plt = pyplot(out_png)
+    if plt is None:
+        return
+    yes = sorted((r["uStar"], r["responseTime"]) for r in results if r["entrained"] > 0)
+    no = sorted(r["uStar"] for r in results if r["entrained"] == 0)
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    if yes:
+        ax.plot([u for u, _ in yes], [t for _, t in yes], "o-", color="C0",
+                label="first grain lifted")
+    if no:
+        ax.plot(no, [window] * len(no), "v", color="C3", label="none within the window")
+    ax.axvline(threshold, color="k", ls="--", lw=1, label="u*t = %.4g m/s" % threshold)
+    ax.set_xlabel("friction velocity u* [m/s]")
+    ax.set_ylabel("response time t_c [s]")
+    ax.set_yscale("log")
+    ax.set_title("Response time of the first lifted grain")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out_png, dpi=120)
+    plt.close(fig)
+
+
+def study(study, results, fitted, out, response_rows):
+    plt = pyplot("the study's plots")
+    if plt is None:
+        return []
+    written = []
+    if study.kind == "threshold":
+        key = study.parameters[0]
+        leaf = key.split("/")[-1]
+        ordered = sorted(results, key=lambda r: r["point"][0])
+        x = [r["point"][0] for r in ordered]
+        y = [r["uStarThreshold"] for r in ordered]
+        err = [[r["uStarThreshold"] - r["lower"] for r in ordered],
+               [r["upper"] - r["uStarThreshold"] for r in ordered]]
+        fig, ax = plt.subplots(figsize=(6, 4.2))
+        ax.errorbar(x, y, yerr=err, fmt="o", color="C0", capsize=3,
+                    label="u*t (bar: final bisection bracket)")
+        xs = [min(x) + (max(x) - min(x)) * k / 100 for k in range(101)]
+        lin = fitted.get("linear")
+        if lin:  # (a plateau study's too: whether the rise stops is read against it)
+            ax.plot(xs, [lin["intercept"] + lin["slope"] * v for v in xs], "-",
+                    color="C3" if study.fit == "linear" else "C1",
+                    label="linear fit: u*t = %.4g + %.4g x (R² = %.3f)"
+                    % (lin["intercept"], lin["slope"], lin["r2"]))
+        crust = fitted.get("linearWithoutSand")
+        if crust:
+            xc = [v for v in xs if v >= min(r["point"][0] for r in ordered
+                                            if not study.is_sand(r["point"]))]
+            ax.plot(xc, [crust["intercept"] + crust["slope"] * v for v in xc], ":", color="C2",
+                    label="without sand: u*t = %.4g + %.4g x (R² = %.3f)"
+                    % (crust["intercept"], crust["slope"], crust["r2"]))
+        pl = fitted.get("plateau")
+        if pl:
+            ax.plot(xs, [pl["intercept"] + pl["slope"] * min(v, pl["breakpoint"]) for v in xs],
+                    "--", color="C3", label="rise then plateau, break at %.3g" % pl["breakpoint"])
+            ax.axvline(pl["breakpoint"], color="0.5", lw=0.8)
+        ts = fitted.get("twoSlope")
+        if ts:
+            ax.plot(xs, [ts["intercept"] + ts["slope"] * min(v, ts["breakpoint"]) +
+                         ts["slopeBeyond"] * max(v - ts["breakpoint"], 0) for v in xs],
+                    "-.", color="C2", label="two slopes: %.3g, then %.3g m/s per unit beyond %.3g"
+                    % (ts["slope"], ts["slopeBeyond"], ts["breakpoint"]))
+        ax.set_xlabel(study.axis_label(key))
+        ax.set_ylabel("threshold friction velocity u*t [m/s]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        png = out / ("uStarThreshold-%s.png" % leaf)
+        fig.savefig(png, dpi=120)
+        plt.close(fig)
+        written.append(png)
+    elif study.kind == "takeoff":
+        panels = (("meanUx", "semUx", "streamwise take-off velocity u [m/s]", "velocity"),
+                  ("meanUy", "semUy", "vertical take-off velocity w [m/s]", "velocity"),
+                  ("meanAngleDeg", "semAngleDeg", "take-off angle α [deg]", "angle"))
+        figs = {"velocity": plt.subplots(1, 2, figsize=(11, 4.2)),
+                "angle": plt.subplots(figsize=(6, 4.2))}
+        axes = {"meanUx": figs["velocity"][1][0], "meanUy": figs["velocity"][1][1],
+                "meanAngleDeg": figs["angle"][1]}
+        for i, r in enumerate(results):
+            label = study.label(r["point"])
+            runs = sorted((run for run in r["runs"] if run["events"]), key=lambda q: q["uStar"])
+            for key, sem, ylabel, _ in panels:
+                ax = axes[key]
+                ax.errorbar([q["uStar"] for q in runs], [q[key] for q in runs],
+                            yerr=[q[sem] or 0 for q in runs], fmt="o", color="C%d" % i,
+                            capsize=3, label=label)
+                f = fitted.get(label, {}).get(key)
+                if f and runs:
+                    us = [runs[0]["uStar"], runs[-1]["uStar"]]
+                    ax.plot(us, [f["intercept"] + f["slope"] * v for v in us], "-",
+                            color="C%d" % i, lw=1)
+                ax.set_xlabel("friction velocity u* [m/s]")
+                ax.set_ylabel(ylabel)
+                ax.grid(True, alpha=0.3)
+        for name, (fig, _) in figs.items():
+            for ax in fig.axes:
+                ax.legend(fontsize=7, title="mean ± standard error; lines: linear fits",
+                          title_fontsize=7)
+            fig.tight_layout()
+            png = out / ("takeoff-%s.png" % name)
+            fig.savefig(png, dpi=120)
+            plt.close(fig)
+            written.append(png)
+    else:
+        fig, ax = plt.subplots(figsize=(6, 4.2))
+        for i, r in enumerate(results):
+            label = study.label(r["point"])
+            rows = [row for row in response_rows(r) if row["responseTime"]]
+            ax.plot([q["uStar"] for q in rows], [q["responseTime"] for q in rows], "o",
+                    color="C%d" % i, label=label)
+            f = fitted.get(label)
+            if f and rows:
+                lo, hi = rows[0]["uStar"], rows[-1]["uStar"]
+                us = [lo + (hi - lo) * k / 50 for k in range(51)]
+                ax.plot(us, [f["amplitude"] * math.exp(-v / f["decayVelocity"]) for v in us],
+                        "-", color="C%d" % i, lw=1,
+                        label="fit t_c = %.3g exp(-u*/%.3g m/s)"
+                        % (f["amplitude"], f["decayVelocity"]))
+        ax.set_yscale("log")
+        ax.set_xlabel("friction velocity u* [m/s]")
+        ax.set_ylabel("response time t_c of the first lifted grain [s]")
+        ax.grid(True, which="both", alpha=0.3)
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        png = out / "responseTime.png"
+        fig.savefig(png, dpi=120)
+        plt.close(fig)
+        written.append(png)
+    return written
+
+
+def speed_accuracy(summary, png):
+    plt = pyplot(png)
+    if plt is None:
+        return
+    from matplotlib import ticker
+    beds = sorted({s["bed"] for s in summary}, key=lambda b: b != "sand")
+    if not beds:
+        return
+    fig, axes = plt.subplots(1, len(beds), figsize=(6.2 * len(beds), 4.6), squeeze=False)
+    knobs = sorted({s["knob"] for s in summary})
+    colours = {k: "C%d" % i for i, k in enumerate(knobs)}
+    for ax, bed in zip(axes[0], beds):
+        base_mean = next((s["uStarThreshold"] for s in summary
+                          if s["bed"] == bed and s["variant"] == "base"), None)
+        for s in (s for s in summary if s["bed"] == bed):
+            d = s["vsBase"]
+            if s["variant"] == "base":  # its error bar: the scatter of u*t from bed to bed
+                y, e = 0.0, (100 * s["sdUStar"] / s["uStarThreshold"] if s["sdUStar"] else None)
+            else:
+                y, e = (d["percent"], d["sd"]) if d else (None, None)
+                if s["bracket"] and base_mean:  # one seed: the bar is its final bracket
+                    e = 50 * (s["bracket"][1] - s["bracket"][0]) / base_mean
+            if y is None:
+                continue
+            if not s["searchWork"]:
+                continue
+            x = s["searchWork"] / 1e9
+            ax.errorbar([x], [y], yerr=None if e is None else [e], fmt="o",
+                        color=colours[s["knob"]], capsize=3,
+                        mfc="white" if s["seeds"] < 2 else colours[s["knob"]])
+            ax.annotate(s["variant"], (x, y), fontsize=7,
+                        xytext=(4, 3), textcoords="offset points")
+        ax.axhspan(-2, 2, color="0.9", zorder=0, label="±2 % of the base")
+        ax.axhline(0, color="k", lw=0.8)
+        ax.set_xscale("log")
+        ax.xaxis.set_major_locator(ticker.LogLocator(subs=(1, 2, 5)))
+        ax.xaxis.set_major_formatter(ticker.FormatStrFormatter("%g"))
+        ax.xaxis.set_minor_formatter(ticker.NullFormatter())
+        ax.set_xlabel("work of one threshold search [1e9 particle-steps] (median over seeds)")
+        ax.set_ylabel("u*t − u*t(base) [% of the base] (mean ± sd over seeds)")
+        ax.set_title("%s bed" % bed)
+        ax.grid(True, which="both", alpha=0.3)
+        for k in knobs:
+            ax.plot([], [], "o", color=colours[k], label="knob: %s" % k)
+        ax.legend(fontsize=7, loc="best")
+    fig.suptitle("Speed against accuracy (open symbols: one seed, its bar the final bracket; the "
+                 "base's bar: its bed-to-bed scatter)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+def probability(rows, summary, png, logistic, trials_of):
+    plt = pyplot(png)
+    if plt is None:
+        return
+    beds = []
+    for label in summary["labels"]:
+        for f in summary["cases"][label]:
+            if f["bed"] not in beds:
+                beds.append(f["bed"])
+    fig, axes = plt.subplots(1, len(beds), figsize=(4.2 * len(beds), 3.6), squeeze=False,
+                             sharey=True)
+    for ax, bed in zip(axes[0], beds):
+        for k, label in enumerate(summary["labels"]):
+            for f in (f for f in summary["cases"][label] if f["bed"] == bed):
+                u, y = (np.array(v) for v in trials_of(rows, label, f["case"]))
+                colour = "C%d" % k
+                ax.plot(u, y + (0.03 * k - 0.015), "o", ms=4, color=colour, alpha=0.7)
+                x = np.linspace(u.min(), u.max(), 300)
+                ax.plot(x, logistic(x, f["u50"], f["width"]), "-", color=colour,
+                        label="%s: u50 = %.4f [%.4f, %.4f]" % (label, f["u50"], f["lower68"],
+                                                               f["upper68"]))
+                ax.axvline(f["u50"], color=colour, ls=":", lw=1)
+        names = sorted({Path(f["case"]).name for label in summary["labels"]
+                        for f in summary["cases"][label] if f["bed"] == bed})
+        ax.set_title("bed %s\n%s" % (bed, ", ".join(names)), fontsize=7)
+        ax.set_xlabel("friction velocity u* [m/s]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=7, loc="center right")
+    axes[0][0].set_ylabel("take-off within the window (1) or not (0)")
+    title = "Entrainment probability: trials and logistic fits"
+    if summary["shifts"]:
+        s = summary["shifts"][0]
+        title += "; %s against %s: %+.2f %% [%+.2f, %+.2f] (95 %%)" % (
+            s["label"], s["against"], s["deltaPercent"], s["lower95Percent"],
+            s["upper95Percent"])
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+def takeoff_by_mode(rows, out, title, modes):
+    plt = pyplot(out)
+    if plt is None:
+        return
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for mode, colour in zip(modes, ["C0", "C1", "C2"]):
+        mine = [r for r in rows if r["mode"] == mode and r["events"]]
+        if not mine:
+            continue
+        x = [r["uStarRatio"] for r in mine]
+        label = "%s (u*t = %.3g m/s)" % (mode, mine[0]["uStarThreshold"])
+        for ax, key in zip(axes, ("Ux", "AngleDeg")):
+            ax.errorbar(x, [r["mean" + key] for r in mine],
+                        yerr=[r["sem" + key] or 0 for r in mine], fmt="o-", color=colour,
+                        capsize=3, label=label)
+    axes[0].set_ylabel("streamwise take-off velocity u [m/s]")
+    axes[1].set_ylabel("take-off angle α [deg]")
+    for ax in axes:
+        ax.set_xlabel("u* / u*t of the wind's own threshold [-]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8, title="mean ± standard error", title_fontsize=8)
+    fig.suptitle(title, fontsize=10)
+    fig.tight_layout()
+    fig.savefig(out, dpi=120)
+    plt.close(fig)
+
+
+def channel_profile(path, profile, lower_top_d, u_star, kappa, z0, d, time):
+    plt = pyplot(path)
+    if plt is None:
+        return
+    hd = np.array([p["heightD"] for p in profile])
+    fig, ax = plt.subplots(figsize=(5.5, 4.5))
+    ax.semilogy([p["U"] for p in profile], hd, "o", ms=4, label="OpenFOAM, t = %g s" % time)
+    hh = np.geomspace(z0 / d * 1.0001, hd.max(), 200)
+    ax.semilogy(u_star / kappa * np.log(hh * d / z0), hh, "-", label=r"log law $u_*/\kappa\,\ln((y-y_0)/z_0)$")
+    ax.axhline(lower_top_d, color="grey", ls=":", label="top of the checked lower part")
+    ax.set_xlabel("U [m/s]")
+    ax.set_ylabel("(y - y0) / d")
+    ax.set_title("channel flow, u* = %g m/s" % u_star)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def coupled_comparison(found, png, bed):
+    """Response time against u* for each wind of cases/coupledVsPrescribed, its u*t marked."""
+    plt = pyplot(png)
+    if plt is None:
+        return
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for (mode, (t, rows)), colour in zip(found.items(), ["C0", "C1", "C2"]):
+        pts = sorted((float(r["uStar"]), float(r["responseTime"])) for r in rows
+                     if int(r["entrained"]) > 0 and r["responseTime"] not in ("", "nan"))
+        if pts:
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", color=colour,
+                    label="%s: u*t = %.3f m/s" % (mode, t["uStarThreshold"]))
+        ax.axvline(t["uStarThreshold"], color=colour, ls="--", lw=0.8)
+    ax.set_xscale("log")  # the two-way threshold is nine times the others
+    ax.set_xlabel("friction velocity u* [m/s] (log scale)")
+    ax.set_ylabel("response time of the first lifted grain [s]")
+    ax.set_title("%s:\nprescribed log law against the solved wind" % bed, fontsize=10)
+    ax.legend()
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+def diameter_sweep(rows, png, bagnold, shao_lu):
+    """u*t against the grain diameter beside two empirical laws (functions of d [m])."""
+    plt = pyplot(png)
+    if plt is None:
+        return
+    ds = [r["diameter"] * 1e6 for r in rows]
+    fine = [10 + 5 * k for k in range(100)]
+    fig, ax = plt.subplots(figsize=(6, 4.2))
+    ax.errorbar(ds, [r["uStarThreshold"] for r in rows],
+                yerr=[[r["uStarThreshold"] - r["lower"] for r in rows],
+                      [r["upper"] - r["uStarThreshold"] for r in rows]],
+                fmt="o", color="C0", capsize=3, label="this solver (prescribed wind, 2D)")
+    ax.plot(fine, [bagnold(d * 1e-6) for d in fine], "--", color="C1", label="Bagnold (1941)")
+    ax.plot(fine, [shao_lu(d * 1e-6) for d in fine], ":", color="C2", label="Shao & Lu (2000)")
+    ax.set_xlabel("grain diameter d [µm]")
+    ax.set_ylabel("threshold friction velocity u*t [m/s]")
+    ax.set_xlim(0, 550)
+    ax.set_ylim(0, None)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
