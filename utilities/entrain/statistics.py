@@ -3,6 +3,19 @@ parametric bootstrap, and intervals where a profile log-likelihood stays near it
 import numpy as np
 
 
+def mean(values):
+    return float(np.mean(list(values)))
+
+
+def sd(values):
+    """The sample standard deviation (n - 1 in the denominator)."""
+    return float(np.std(list(values), ddof=1))
+
+
+def median(values):
+    return float(np.median(list(values)))
+
+
 def mean_sd_sem(values):
     """Mean, sample standard deviation and standard error (None where too few values)."""
     v = np.asarray([x for x in values if x is not None], float)

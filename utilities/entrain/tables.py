@@ -16,6 +16,13 @@ def fmt(v, spec="%.6g"):
     return str(v)
 
 
+def plus_minus(mean, sd, spec="%.3g"):
+    """"mean ± sd" for a markdown cell; "–" without a mean, the mean alone without a spread."""
+    if mean is None:
+        return "–"
+    return (spec % mean) + ("" if sd is None else (" ± " + spec % sd))
+
+
 def write_csv(path, columns, rows, formats=None):
     """rows: dicts (or sequences in the order of columns); formats: per-column printf specs."""
     formats = formats or {}

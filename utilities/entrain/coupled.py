@@ -1,0 +1,92 @@
+"""The table and plot of cases/coupledVsPrescribed: u*t and the response-time curve of each wind.
+
+usage: utilities/plotCoupledVsPrescribed CASE [BED]    (BED: the plot's name of the bed)
+
+Reads CASE/modes/<mode>/postProcessing/threshold/{threshold.json,threshold.csv} for the modes
+prescribed, oneWay and twoWay (those present) and writes CASE/postProcessing/coupledVsPrescribed/
+  comparison.csv   mode,uStarThreshold,lower,upper,ratioToPrescribed,trials,wallTime
+  curves.csv       mode,uStar,entrained,responseTime (every trial)
+  comparison.png   response time against u* for each mode, with its u*t marked
+"""
+import csv
+import glob
+import sys
+from pathlib import Path
+
+from . import plots
+from .files import read_json
+from .tables import write_csv
+
+MODES = ["prescribed", "oneWay", "twoWay"]
+
+
+def searches(case):
+    """{mode: (threshold.json, threshold.csv rows)} of the modes whose search is done."""
+    found = {}
+    for mode in MODES:
+        folder = case / "modes" / mode / "postProcessing" / "threshold"
+        if (folder / "threshold.json").is_file():
+            found[mode] = (read_json(folder / "threshold.json"),
+                           list(csv.DictReader((folder / "threshold.csv").open())))
+    return found
+
+
+def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
+    if len(argv) not in (1, 2):
+        sys.exit(__doc__)
+    case = Path(argv[0])
+    bed = argv[1] if len(argv) == 2 else "200 µm sand bed"
+    found = searches(case)
+    if not found:
+        sys.exit("plotCoupledVsPrescribed: no modes/<mode>/postProcessing/threshold/threshold.json "
+                 "under %s: run its Allrun" % case)
+    out = case / "postProcessing" / "coupledVsPrescribed"
+    out.mkdir(parents=True, exist_ok=True)
+    reference = found.get("prescribed", (None,))[0]
+    rows = []
+    for mode, (t, _) in found.items():
+        rows.append(dict(mode=mode, uStarThreshold=t["uStarThreshold"], lower=t["lower"],
+                         upper=t["upper"],
+                         ratioToPrescribed=t["uStarThreshold"] / reference["uStarThreshold"]
+                         if reference else None,
+                         trials=t.get("trials", ""), wallTime=float(t.get("wallTime", 0))))
+    write_csv(out / "comparison.csv", ["mode", "uStarThreshold", "lower", "upper",
+                                       "ratioToPrescribed", "trials", "wallTime"], rows,
+              formats=dict(uStarThreshold="%.4f", lower="%.4f", upper="%.4f",
+                           ratioToPrescribed="%.3f", wallTime="%.0f"))
+    write_csv(out / "curves.csv", ["mode", "uStar", "entrained", "responseTime"],
+              [dict(mode=mode, **{k: r[k] for k in ("uStar", "entrained", "responseTime")})
+               for mode, (_, trials) in found.items() for r in trials])
+    plots.coupled_comparison(found, out / "comparison.png", bed)
+    for mode, (t, _) in found.items():
+        print("plotCoupledVsPrescribed: %-10s u*t = %.3f m/s (%.3f-%.3f)"
+              % (mode, t["uStarThreshold"], t["lower"], t["upper"]))
+    print("plotCoupledVsPrescribed: wrote %s/{comparison.csv,curves.csv,comparison.png}" % out)
+
+
+def interval_table(argv=None):
+    """cases/coupledVsPrescribed/couplingInterval's table: `... interval_table DELTAT ...` in the
+    case folder reads intervals/deltaT_<s>/ and writes
+    postProcessing/couplingInterval/couplingInterval.csv."""
+    steps = sys.argv[1:] if argv is None else argv
+    rows = []
+    for step in steps:
+        run = Path("intervals") / ("deltaT_%s" % step)
+        th = read_json(run / "postProcessing" / "threshold" / "threshold.json")
+        trials = sorted(glob.glob(str(run / "postProcessing" / "threshold" / "trials" / "*" /
+                                      "postProcessing" / "entrainment" / "summary.json")))
+        if th is None or not trials:
+            sys.exit("couplingInterval: %s has no finished search with its trials kept" % run)
+        summary = read_json(trials[0])
+        rows.append(dict(fluidTimeStep=float(step), couplingInterval=summary["couplingInterval"],
+                         uStarThreshold=th["uStarThreshold"], lower=th["lower"],
+                         upper=th["upper"], trials=th["trials"], searchCost=th["trialWallTime"]))
+    rows.sort(key=lambda r: -r["fluidTimeStep"])
+    out = Path("postProcessing") / "couplingInterval"
+    out.mkdir(parents=True, exist_ok=True)
+    write_csv(out / "couplingInterval.csv", list(rows[0]), rows)
+    for r in rows:
+        print("couplingInterval: deltaT %g s (%d DEM steps per fluid step): u*t = %.4f m/s "
+              "[%.4f, %.4f], search %.1f core-min" % (r["fluidTimeStep"], r["couplingInterval"],
+              r["uStarThreshold"], r["lower"], r["upper"], r["searchCost"] / 60))

@@ -1,0 +1,79 @@
+"""The diameter sweep (cases/diameterSweep, the paper's Fig. 3a): two published laws of u*t
+against the grain diameter, the settings of each diameter's sub-case, and the table and plot of
+the sub-cases' thresholds beside the laws (plotSweep)."""
+import math
+import sys
+from pathlib import Path
+
+from . import plots
+from .files import read_json
+from .tables import write_csv
+
+RHO_P, RHO_F, G = 2650.0, 1.225, 9.81  # [kg/m^3, kg/m^3, m/s^2] Table 1 of the paper
+
+
+def bagnold(d):
+    """Bagnold (1941): u*t = A sqrt((rho_p - rho_f)/rho_f g d), A = 0.1 [m/s]; d [m]."""
+    return 0.1 * math.sqrt((RHO_P - RHO_F) / RHO_F * G * d)
+
+
+def shao_lu(d):
+    """Shao & Lu (2000): u*t = sqrt(A_N (rho_p g d / rho_f + gamma / (rho_f d))), A_N = 0.0123,
+    gamma = 3e-4 kg/s^2 [m/s]; d [m]."""
+    return math.sqrt(0.0123 * (RHO_P * G * d / RHO_F + 3e-4 / (RHO_F * d)))
+
+
+def sub_case_settings(diameter_um):
+    """particles/diameter [m], the window endTime [s] (0.2 s at 200 µm, in proportion to d) and
+    the search's bracket [m/s] (a quarter to 1.25 times Bagnold's u*t) of one diameter."""
+    d = diameter_um * 1e-6
+    return dict(diameter=d, endTime=round(0.2 * diameter_um / 200, 4),
+                lower=round(0.25 * bagnold(d), 4), upper=round(1.25 * bagnold(d), 4))
+
+
+def settings_main(argv=None):
+    """Prints `diameter endTime lower upper` of one diameter [µm], for the case's Allrun."""
+    argv = sys.argv[1:] if argv is None else argv
+    s = sub_case_settings(float(argv[0]))
+    print("%.6g %.6g %.6g %.6g" % (s["diameter"], s["endTime"], s["lower"], s["upper"]))
+
+
+def collect(folder):
+    """The thresholds of the sub-cases d<µm>/ that have one, by diameter."""
+    rows = []
+    subs = [p for p in Path(folder).glob("d*") if p.name[1:].isdigit()]
+    for sub in sorted(subs, key=lambda p: int(p.name[1:])):
+        t = read_json(sub / "postProcessing" / "threshold" / "threshold.json")
+        if t is None:
+            continue
+        d = int(sub.name[1:]) * 1e-6
+        rows.append(dict(diameter=d, uStarThreshold=t["uStarThreshold"], lower=t["lower"],
+                         upper=t["upper"], bagnold=bagnold(d), shaoLu=shao_lu(d),
+                         ratioBagnold=t["uStarThreshold"] / bagnold(d),
+                         ratioShaoLu=t["uStarThreshold"] / shao_lu(d)))
+    return rows
+
+
+def main(argv=None):
+    """plotSweep [FOLDER]: FOLDER (default: cases/diameterSweep) holds the sub-cases; writes
+    FOLDER/postProcessing/diameterSweep.csv and diameterSweep.png."""
+    argv = sys.argv[1:] if argv is None else argv
+    folder = Path(argv[0]) if argv else Path(__file__).resolve().parents[2] / "cases" / \
+        "diameterSweep"
+    rows = collect(folder)
+    if not rows:
+        sys.exit("plotSweep: no sub-case has a threshold yet")
+    out = folder / "postProcessing"
+    out.mkdir(exist_ok=True)
+    columns = ["diameter", "uStarThreshold", "lower", "upper", "bagnold", "shaoLu",
+               "ratioBagnold", "ratioShaoLu"]
+    write_csv(out / "diameterSweep.csv", columns, rows,
+              formats=dict(uStarThreshold="%.4f", lower="%.4f", upper="%.4f", bagnold="%.4f",
+                           shaoLu="%.4f", ratioBagnold="%.3f", ratioShaoLu="%.3f"))
+    for r in rows:
+        print("d = %3.0f um: u*t = %.3f m/s (%.3f-%.3f), Bagnold %.3f (ratio %.2f), Shao & Lu "
+              "%.3f (ratio %.2f)" % (r["diameter"] * 1e6, r["uStarThreshold"], r["lower"],
+                                     r["upper"], r["bagnold"], r["ratioBagnold"], r["shaoLu"],
+                                     r["ratioShaoLu"]))
+    plots.diameter_sweep(rows, out / "diameterSweep.png", bagnold, shao_lu)
+    print("plotSweep: wrote %s/diameterSweep.csv and diameterSweep.png" % out)
