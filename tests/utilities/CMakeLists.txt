@@ -19,3 +19,10 @@ add_test(NAME utilities.entrainmentProbability.synthetic
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testEntrainmentProbability ${CMAKE_SOURCE_DIR})
 set_tests_properties(utilities.entrainmentProbability.synthetic PROPERTIES LABELS utilities
                      TIMEOUT 600 ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
+# The unit tests of the Python package utilities/entrain (pytest; the dictionary tests need
+# foamDictionary). Debian's python3 is named: it is the one with numpy, matplotlib and pytest.
+add_test(NAME utilities.python.unit
+         COMMAND /usr/bin/python3 -m pytest -q ${CMAKE_CURRENT_SOURCE_DIR}/python
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(utilities.python.unit PROPERTIES LABELS utilities TIMEOUT 300
+                     ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
