@@ -22,6 +22,9 @@ def _foam_dictionary(path, *args):
         raise DictionaryError("%s: file not found" % path)
     env = dict(os.environ)
     env.setdefault("WM_PROJECT_DIR", FOAM_PROJECT_DIR)
+    # OpenFOAM prints a warning to stdout, before the dictionary, when PWD is not the working
+    # directory (a tool started by another with cwd= set)
+    env["PWD"] = os.getcwd()
     try:
         run = subprocess.run(["foamDictionary", *args, str(path)], capture_output=True,
                              text=True, env=env)
