@@ -62,6 +62,7 @@ import concurrent.futures
 import fcntl
 import hashlib
 import json
+import math
 import os
 import shutil
 import subprocess
