@@ -611,8 +611,8 @@ def write_probability_doc(trade, doc):
         resolution = "%.2f %%" % s["resolutionPercent"]
         if resolution not in resolutions:
             resolutions.append(resolution)
-        cases = j["cases"]
-        trials = sum(c["trials"] for label in cases for c in cases[label])
+        fitted = j["cases"]
+        trials = sum(c["trials"] for label in fitted for c in fitted[label])
 
         def ratio(key):
             reference = sum(pair[key][0] for pair in s["beds"])
@@ -622,8 +622,8 @@ def write_probability_doc(trade, doc):
         lines.append("| %s | %s against %s | %s | %d | %d | %s | %s | **%+.2f %%** | "
                      "%+.2f .. %+.2f %% | %+.2f .. %+.2f %% | %s | %s |" % (
                          bed, var, ref, " ".join(map(str, seeds)), n, trials,
-                         " ".join("%.4f" % c["u50"] for c in cases[ref]),
-                         " ".join("%.4f" % c["u50"] for c in cases[var]),
+                         " ".join("%.4f" % c["u50"] for c in fitted[ref]),
+                         " ".join("%.4f" % c["u50"] for c in fitted[var]),
                          s["deltaPercent"], s["lower68Percent"], s["upper68Percent"],
                          s["lower95Percent"], s["upper95Percent"], ratio("cost"),
                          ratio("costBelow")))
