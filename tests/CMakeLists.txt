@@ -1,6 +1,7 @@
 # The test suite: GoogleTest unit and validation tests of libdem (label "dem"), the DEM decomposed
 # over MPI ranks (labels "dem" and "parallel"), OpenFOAM tool-chain and coupling tests (label
-# "foam"), case smoke tests (label "case"), the ParaView test of the VTK output (label "paraview").
+# "foam"), case smoke tests (label "case"), the ParaView test of the VTK output (label "paraview"),
+# regression tests against reference outputs (label "regression").
 add_subdirectory(dem)
 if(ENTRAIN_WITH_MPI)
   add_subdirectory(parallel) # the DEM over MPI ranks (label "parallel")
@@ -10,4 +11,5 @@ if(ENTRAIN_WITH_OPENFOAM)
   add_subdirectory(utilities)
   add_subdirectory(cases)
   add_subdirectory(paraview)
+  add_subdirectory(regression) # outputs compared with tests/regression/*/reference
 endif()
