@@ -1,7 +1,8 @@
 # The test suite: GoogleTest unit and validation tests of libdem (label "dem"), the DEM decomposed
 # over MPI ranks (labels "dem" and "parallel"), OpenFOAM tool-chain and coupling tests (label
 # "foam"), case smoke tests (label "case"), the ParaView test of the VTK output (label "paraview"),
-# and the check that the C++ follows .clang-format (test and label "format").
+# regression tests against reference outputs (label "regression"), and the check that the C++
+# follows .clang-format (test and label "format").
 add_test(NAME format COMMAND ${CMAKE_SOURCE_DIR}/utilities/formatCode --check)
 set_tests_properties(format PROPERTIES LABELS format TIMEOUT 120)
 add_subdirectory(dem)
@@ -13,4 +14,5 @@ if(ENTRAIN_WITH_OPENFOAM)
   add_subdirectory(utilities)
   add_subdirectory(cases)
   add_subdirectory(paraview)
+  add_subdirectory(regression) # outputs compared with tests/regression/*/reference
 endif()
