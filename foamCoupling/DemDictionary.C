@@ -420,8 +420,12 @@ private:
 class FoamCoefficients : public dem::Coefficients
 {
 public:
-    // known: the keys of the dictionary that are not the model's (in the flat layout)
-    FoamCoefficients(const Section& section, Keys known) : s_(section), known_(std::move(known)) {}
+    // known: the keys of the dictionary that are not the model's (in the flat layout); parent:
+    // the model's dictionary when the coefficients are read from its <model>Coeffs.
+    FoamCoefficients(const Section& section, Keys known, const Section* parent = nullptr)
+        : s_(section), known_(std::move(known)), parent_(parent)
+    {
+    }
 
     bool found(const std::string& key) const override
     {
@@ -445,6 +449,7 @@ public:
 private:
     const Section& s_;
     Keys known_;
+    const Section* parent_;
     mutable Keys asked_;
 
     void require(const std::string& key) const
@@ -452,6 +457,15 @@ private:
         asked_.push_back(key);
         if (!s_.dictionary().found(Foam::word(key), Foam::keyType::LITERAL))
         {
+            if (parent_ && parent_->dictionary().found(Foam::word(key), Foam::keyType::LITERAL))
+            {
+                FatalIOErrorInFunction(parent_->dictionary())
+                    << "Entry " << parent_->qualified(key).c_str() << " in file "
+                    << fileOf(s_.dictionary()).c_str() << " belongs in " << s_.path().c_str()
+                    << ": with that sub-dictionary present the model reads its coefficients "
+                       "from it only"
+                    << Foam::exit(Foam::FatalIOError);
+            }
             Keys known = known_;
             known.insert(known.end(), asked_.begin(), asked_.end());
             s_.reportMisspelling(key, known);
@@ -476,7 +490,7 @@ typename Table::Variant readModel(const Section& parent, const std::string& key,
     ownKeys.push_back(coeffsName);
     const Section where(sub ? *sub : dict, {}, {},
                         sub ? parent.qualified(coeffsName) : parent.path(), false);
-    FoamCoefficients coeffs(where, sub ? Keys{} : ownKeys);
+    FoamCoefficients coeffs(where, sub ? Keys{} : ownKeys, sub ? &parent : nullptr);
     typename Table::Variant model;
     where.check([&] { model = Table::read(parent.qualified(key), name, coeffs); });
     if (!sub)

@@ -20,6 +20,7 @@ public:
     ContactModel(ContactModels::Variant law) : law_(std::move(law)) {}             // NOLINT
 
     const char* name() const { return modelName(law_); }
+    const ContactModels::Variant& variant() const { return law_; }
     // f(const auto& law): called once with the selected law's concrete type.
     template <class F> decltype(auto) visit(F&& f) const { return std::visit(f, law_); }
     void setStiffnessScale(double scale)

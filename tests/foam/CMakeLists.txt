@@ -48,7 +48,7 @@ set_tests_properties(foam.errors.makeBed PROPERTIES
   FIXTURES_SETUP entrainFoamErrorsBed
   TIMEOUT 300)
 set(_errorsDictionary
-    missingKey misspeltKey misspeltModel wrongType negativeStiffness zeroStiffness
+    missingKey misspeltKey misspeltModel bogusModels flatLayout wrongType negativeStiffness zeroStiffness
     negativeDensity zeroDiameter dampingRatioOne negativeFriction timeStepAboveLimit
     sleepingNegativeSpeed sleepingNotASwitch
     settleTimeStepAboveLimit crustTooThick notANumber infinity emptyBed corruptedBed otherDiameter
