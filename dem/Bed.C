@@ -357,19 +357,6 @@ template <int D> Simulation<D> BedBuilder<D>::create(const ProgressFn& progress)
     return sim;
 }
 
-template <int D> std::vector<bool> surfaceGrains(const Simulation<D>& sim, double nominalDiameter)
-{
-    ExposureMap<D> map(sim.box(), 0.1 * nominalDiameter);
-    std::vector<double> fraction;
-    map.compute(sim.particles(), fraction);
-    std::vector<bool> surface(fraction.size());
-    for (std::size_t i = 0; i < fraction.size(); ++i)
-    {
-        surface[i] = fraction[i] > 0.0;
-    }
-    return surface;
-}
-
 template <int D>
 BedSummary summarise(const Simulation<D>& sim, double nominalDiameter, double zeroPlaneDepth)
 {
@@ -472,8 +459,6 @@ template class BedBuilder<2>;
 template class BedBuilder<3>;
 template BedSummary summarise(const Simulation<2>&, double, double);
 template BedSummary summarise(const Simulation<3>&, double, double);
-template std::vector<bool> surfaceGrains(const Simulation<2>&, double);
-template std::vector<bool> surfaceGrains(const Simulation<3>&, double);
 template double installCrust(Simulation<2>&, const CrustParameters&, const GrainParameters&, double,
                              std::uint64_t, double);
 template double installCrust(Simulation<3>&, const CrustParameters&, const GrainParameters&, double,

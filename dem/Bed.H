@@ -139,9 +139,6 @@ RecipeDifference firstDifference(const std::string& made, const std::string& now
 template <int D>
 BedSummary summarise(const Simulation<D>& sim, double nominalDiameter, double zeroPlaneDepth);
 
-// Surface grains: those whose exposed fraction is positive in a height map of columns d/10 wide.
-template <int D> std::vector<bool> surfaceGrains(const Simulation<D>& sim, double nominalDiameter);
-
 // Marks the grains whose centres lie in the top CT d of the bed as crust and glues every pair of
 // crust grains (with bondToSand, also every crust-sand pair) closer than bondGap d with a bond
 // of radius r_b (from CS), strengths drawn

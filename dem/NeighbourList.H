@@ -37,7 +37,6 @@ public:
 
     std::size_t pairs() const { return partner.size(); }
     std::size_t builds() const { return builds_; }
-    double cellSize(int axis) const { return cellSize_[axis]; }
 
     // Sets the tangential spring of the pair (i, j), listed in either grain's row (the spring
     // is the one seen from i); false if the pair is not in the list.

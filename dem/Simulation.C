@@ -3,6 +3,7 @@
 
 #include "Error.H"
 #include "ForceLoops.H"
+#include "Integrator.H"
 
 #include <algorithm>
 #include <cmath>
@@ -466,25 +467,8 @@ template <int D>
 template <bool Listed, bool Drift>
 void Simulation<D>::integrate(const int* grains, std::size_t count)
 {
-    auto& p = particles_;
-    const double h = 0.5 * dt_;
-    double maxMove2 = maxDisplacement2_;
-    for (std::size_t k = 0; k < count; ++k)
-    {
-        const std::size_t i = Listed ? static_cast<std::size_t>(grains[k]) : k;
-        p.velocity[i] += h * p.inverseMass[i] * p.force[i];
-        p.angularVelocity[i] += h * p.inverseInertia[i] * p.torque[i];
-        if constexpr (Drift)
-        {
-            p.position[i] += dt_ * p.velocity[i];
-            const double move2 = (p.position[i] - positionAtBuild_[i]).squaredNorm();
-            if (!(move2 <= maxMove2)) // also true for NaN, which then forces the check at rebuild
-            {
-                maxMove2 = move2;
-            }
-        }
-    }
-    maxDisplacement2_ = maxMove2;
+    maxDisplacement2_ = integrator::velocityVerlet<Listed, Drift>(
+        particles_, grains, count, dt_, positionAtBuild_, maxDisplacement2_);
 }
 
 template <int D> void Simulation<D>::computeForces(bool advanceHistory)

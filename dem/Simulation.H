@@ -1,6 +1,9 @@
 // The DEM engine: grains in a box with periodic x (and z), walls at the bottom and top, gravity,
-// spring–dashpot contacts with tangential history, and external forces (wind drag) added through
-// hooks. Time integration is velocity Verlet for translation and rotation.
+// contacts and bonds by the selected laws (models/), and external forces (wind drag) added
+// through hooks. Its rooms: the grain storage (Particles.H), the neighbour list
+// (NeighbourList.H), the force loops (ForceLoops.H), the integrator (Integrator.H: velocity
+// Verlet for translation and rotation) and the sleeping grains (Sleeping.C); this class holds
+// them together and owns the step.
 //
 // Usage (constant/demProperties, sub-dictionary "numerics"):
 //   property          meaning                                                  unit  default

@@ -24,12 +24,6 @@ bool same(double a, double b)
     return std::abs(a - b) <= 1e-9 * std::max(std::abs(a), std::abs(b));
 }
 
-// JSON has no NaN or infinity: those are written as null.
-std::string json(double value)
-{
-    return jsonNumber(value);
-}
-
 } // namespace
 
 template <int D> dem::EngineSettings<D> engineSettings(const CaseSettings& s)
@@ -161,27 +155,27 @@ void writeBedSummary(const std::string& path, const dem::BedSummary& summary, co
     // clang-format off
     os << "{\n"
        << "  \"dimension\": " << D << ",\n"
-       << "  \"diameter\": " << json(d) << ",\n"
-       << "  \"density\": " << json(s.particles.density) << ",\n"
+       << "  \"diameter\": " << jsonNumber(d) << ",\n"
+       << "  \"density\": " << jsonNumber(s.particles.density) << ",\n"
        << "  \"grains\": " << summary.grains << ",\n"
-       << "  \"porosity\": " << json(summary.porosity) << ",\n"
-       << "  \"coordination\": " << json(summary.coordination) << ",\n"
+       << "  \"porosity\": " << jsonNumber(summary.porosity) << ",\n"
+       << "  \"coordination\": " << jsonNumber(summary.coordination) << ",\n"
        << "  \"surfaceGrains\": " << summary.surfaceGrains << ",\n"
-       << "  \"surfaceHeight\": " << json(summary.surfaceHeight) << ",\n"
-       << "  \"zeroPlane\": " << json(summary.zeroPlane) << ",\n"
-       << "  \"length\": " << json(sim.box().length[0]) << ",\n"
-       << "  \"height\": " << json(sim.box().length[dem::verticalAxis]) << ",\n"
-       << "  \"width\": " << json(width) << ",\n"
-       << "  \"maxSpeed\": " << json(summary.maxSpeed) << ",\n"
-       << "  \"settleTime\": " << json(sim.time()) << ",\n"
-       << "  \"creationTime\": " << json(summary.creationTime) << ",\n"
-       << "  \"crustThickness\": " << json(s.crust.thickness) << ",\n"
-       << "  \"crustDepth\": " << json(s.crust.thickness * d) << ",\n"
-       << "  \"crustStrength\": " << json(s.crust.strength) << ",\n"
+       << "  \"surfaceHeight\": " << jsonNumber(summary.surfaceHeight) << ",\n"
+       << "  \"zeroPlane\": " << jsonNumber(summary.zeroPlane) << ",\n"
+       << "  \"length\": " << jsonNumber(sim.box().length[0]) << ",\n"
+       << "  \"height\": " << jsonNumber(sim.box().length[dem::verticalAxis]) << ",\n"
+       << "  \"width\": " << jsonNumber(width) << ",\n"
+       << "  \"maxSpeed\": " << jsonNumber(summary.maxSpeed) << ",\n"
+       << "  \"settleTime\": " << jsonNumber(sim.time()) << ",\n"
+       << "  \"creationTime\": " << jsonNumber(summary.creationTime) << ",\n"
+       << "  \"crustThickness\": " << jsonNumber(s.crust.thickness) << ",\n"
+       << "  \"crustDepth\": " << jsonNumber(s.crust.thickness * d) << ",\n"
+       << "  \"crustStrength\": " << jsonNumber(s.crust.strength) << ",\n"
        << "  \"crustGrains\": " << summary.crustGrains << ",\n"
        << "  \"bonds\": " << summary.bonds << ",\n"
-       << "  \"bondRadius\": " << json(summary.bondRadius) << ",\n"
-       << "  \"bondRadiusRatio\": " << json(summary.bondRadius / (0.5 * d)) << "\n"
+       << "  \"bondRadius\": " << jsonNumber(summary.bondRadius) << ",\n"
+       << "  \"bondRadiusRatio\": " << jsonNumber(summary.bondRadius / (0.5 * d)) << "\n"
        << "}\n";
     // clang-format on
     try
@@ -198,18 +192,19 @@ double previousCreationTime(const std::string& path)
 {
     std::ifstream in(path);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    const std::string key = "\"creationTime\":";
-    const auto at = text.find(key);
-    if (at == std::string::npos)
+    try
     {
-        return std::numeric_limits<double>::quiet_NaN();
+        const double value = jsonTopLevelNumber(text, "creationTime");
+        if (std::isfinite(value) && value >= 0.0)
+        {
+            return value;
+        }
     }
-    const char* start = text.c_str() + at + key.size();
-    char* end = nullptr;
-    const double value = std::strtod(start, &end);
-    return end != start && std::isfinite(value) && value >= 0.0
-               ? value
-               : std::numeric_limits<double>::quiet_NaN();
+    catch (const std::runtime_error&)
+    {
+        // absent or unreadable: a re-used bed of unknown age
+    }
+    return std::numeric_limits<double>::quiet_NaN();
 }
 
 template dem::EngineSettings<2> engineSettings<2>(const CaseSettings&);

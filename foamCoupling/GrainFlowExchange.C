@@ -69,7 +69,6 @@ Foam::label GrainFlowExchange<D>::locate(std::size_t grain, const Foam::point& x
             }
         }
     }
-    ++treeSearches_;
     cell = search_.findCell(x, -1, true);
     if (cell < 0)
     {

@@ -81,8 +81,6 @@ public:
 
     // The cell of each owned grain after interpolate or deposit (this rank's cells).
     const std::vector<Foam::label>& cells() const { return cell_; }
-    // Cell searches that needed the octree (the cached cell and its neighbours missed).
-    long treeSearches() const { return treeSearches_; }
 
 private:
     WindFlow& flow_;
@@ -92,7 +90,6 @@ private:
     Foam::meshSearch search_;
     std::vector<Foam::label> cell_;
     std::vector<char> wallCell_; // 1 for the cells on the bed wall
-    long treeSearches_ = 0;
 
     Foam::point meshPoint(const dem::Vec<D>& x) const;
     Foam::label locate(std::size_t grain, const Foam::point& x);

@@ -29,6 +29,11 @@ inline std::string jsonNumber(double value)
     return os.str();
 }
 
+// The number a top-level member of a JSON object has (text: the whole document), parsed as JSON
+// (strings with escapes, nested values skipped); NaN if the key is absent, null or not a number.
+// Throws std::runtime_error if the text is not a JSON object.
+double jsonTopLevelNumber(const std::string& text, const std::string& key);
+
 // Writes content to path + ".writing" and renames it to path; throws std::runtime_error.
 using dem::replaceFile;
 

@@ -13,14 +13,6 @@
 namespace entrain
 {
 
-namespace
-{
-std::string number(double v)
-{
-    return jsonNumber(v);
-}
-} // namespace
-
 template <int D>
 void writeTakeoffCsv(const std::string& path, const std::vector<dem::TakeoffEvent<D>>& events)
 {
@@ -92,37 +84,37 @@ void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEven
     const double nan = std::nan("");
     std::ostringstream s;
     s << "{\n"
-      << "  \"uStar\": " << number(f.uStar) << ",\n"
-      << "  \"responseTime\": " << (events.empty() ? "null" : number(events.front().time)) << ",\n"
+      << "  \"uStar\": " << jsonNumber(f.uStar) << ",\n"
+      << "  \"responseTime\": " << (events.empty() ? "null" : jsonNumber(events.front().time)) << ",\n"
       << "  \"entrained\": " << events.size() << ",\n"
       << "  \"entrainedCrust\": " << crust << ",\n"
-      << "  \"meanSpeed\": " << number(events.empty() ? nan : speed / n) << ",\n"
-      << "  \"meanAngleDeg\": " << number(events.empty() ? nan : angle / n) << ",\n"
+      << "  \"meanSpeed\": " << jsonNumber(events.empty() ? nan : speed / n) << ",\n"
+      << "  \"meanAngleDeg\": " << jsonNumber(events.empty() ? nan : angle / n) << ",\n"
       << "  \"bondsBroken\": " << f.bondsBroken << ",\n"
-      << "  \"simulatedTime\": " << number(f.simulatedTime) << ",\n"
-      << "  \"wallTime\": " << number(f.wallTime) << ",\n"
-      << "  \"cpuTime\": " << number(f.cpuTime) << ",\n"
+      << "  \"simulatedTime\": " << jsonNumber(f.simulatedTime) << ",\n"
+      << "  \"wallTime\": " << jsonNumber(f.wallTime) << ",\n"
+      << "  \"cpuTime\": " << jsonNumber(f.cpuTime) << ",\n"
       << "  \"stoppedEarly\": " << (f.stoppedEarly ? "true" : "false") << ",\n"
       << "  \"dimension\": " << f.dimension << ",\n"
       << "  \"grains\": " << f.grains << ",\n"
       << "  \"crustGrains\": " << f.crustGrains << ",\n"
       << "  \"bonds\": " << f.bonds << ",\n"
-      << "  \"timeStep\": " << number(f.timeStep) << ",\n"
-      << "  \"stiffnessScale\": " << number(f.stiffnessScale) << ",\n"
-      << "  \"surfaceHeight\": " << number(f.surfaceHeight) << ",\n"
-      << "  \"zeroPlane\": " << number(f.zeroPlane) << ",\n"
+      << "  \"timeStep\": " << jsonNumber(f.timeStep) << ",\n"
+      << "  \"stiffnessScale\": " << jsonNumber(f.stiffnessScale) << ",\n"
+      << "  \"surfaceHeight\": " << jsonNumber(f.surfaceHeight) << ",\n"
+      << "  \"zeroPlane\": " << jsonNumber(f.zeroPlane) << ",\n"
       << "  \"coupling\": \"" << f.coupling << "\"";
     if (f.coupling != "prescribed")
     {
         s << ",\n"
           << "  \"couplingInterval\": " << f.couplingInterval << ",\n"
-          << "  \"fluidTimeStep\": " << number(f.fluidTimeStep) << ",\n"
-          << "  \"spinUpTime\": " << number(f.spinUpTime) << ",\n"
-          << "  \"bedShearRatio\": " << number(f.bedShearRatio) << ",\n"
-          << "  \"momentumImbalance\": " << number(f.momentumImbalance) << ",\n"
-          << "  \"wallTimeDem\": " << number(f.wallTimeDem) << ",\n"
-          << "  \"wallTimeFluid\": " << number(f.wallTimeFluid) << ",\n"
-          << "  \"wallTimeExchange\": " << number(f.wallTimeExchange);
+          << "  \"fluidTimeStep\": " << jsonNumber(f.fluidTimeStep) << ",\n"
+          << "  \"spinUpTime\": " << jsonNumber(f.spinUpTime) << ",\n"
+          << "  \"bedShearRatio\": " << jsonNumber(f.bedShearRatio) << ",\n"
+          << "  \"momentumImbalance\": " << jsonNumber(f.momentumImbalance) << ",\n"
+          << "  \"wallTimeDem\": " << jsonNumber(f.wallTimeDem) << ",\n"
+          << "  \"wallTimeFluid\": " << jsonNumber(f.wallTimeFluid) << ",\n"
+          << "  \"wallTimeExchange\": " << jsonNumber(f.wallTimeExchange);
     }
     s << "\n}\n";
     replaceFile(path, s.str());

@@ -20,15 +20,17 @@
 namespace entrain
 {
 
-// The grains' drag of a case (wind/..., fluid/...): the log law over the zero plane y0, which the
-// coupled modes replace by the flow's velocity (WindDrag::setFluidVelocity).
+// The grains' drag of a case (wind/..., fluid/...): the case's drag law and turbulence model, and
+// the log law over the zero plane y0, which the coupled modes replace by the flow's velocity
+// (WindDrag::useFluidVelocity).
 template <int D>
 dem::WindDrag<D> caseWindDrag(const CaseSettings& s, double zeroPlane, const dem::Box<D>& box)
 {
     const dem::LogLawWind wind{s.wind.uStar, s.wind.kappa, s.roughnessLength(), zeroPlane};
     const dem::FluidProperties fluid{s.fluid.density, s.fluid.kinematicViscosity};
-    return dem::WindDrag<D>(wind, fluid, 0.1 * s.smallestDiameter(), s.wind.exposureInterval,
-                            box);
+    dem::WindDrag<D> drag(wind, fluid, 0.1 * s.smallestDiameter(), s.wind.exposureInterval, box);
+    drag.setModels(s.wind.dragModel, s.wind.turbulence); // wind/dragModel, wind/turbulence
+    return drag;
 }
 
 // The figures of summary.json that every mode reports: the wind, the run's times, the bed.

@@ -290,6 +290,49 @@ void run(const entrain::CaseSettings& s, const RunOptions& o, Foam::Time& runTim
     finish(r, start, cpuStart, firstDemStep, stoppedEarly);
 }
 
+// The run's options from the command line and system/controlDict, checked against the case.
+RunOptions readOptions(const Foam::argList& args, const Foam::Time& runTime,
+                       const entrain::CaseSettings& settings, const Foam::dictionary& demProperties)
+{
+    using namespace Foam;
+    const long stopAfter = args.getOrDefault<label>("stopAfter", 0);
+    if (stopAfter < 0)
+    {
+        FatalErrorInFunction << "-stopAfter must be >= 0, got " << stopAfter << exit(FatalError);
+    }
+    if (args.found("fluidOnly") && !settings.coupling.coupled())
+    {
+        FatalIOErrorInFunction(demProperties.subDict("coupling"))
+            << "-fluidOnly runs the solved wind alone: coupling/mode must be oneWay or twoWay, "
+               "got prescribed"
+            << exit(FatalIOError);
+    }
+    if (args.found("spinUpOnly") && !settings.coupling.coupled())
+    {
+        FatalIOErrorInFunction(demProperties.subDict("coupling"))
+            << "-spinUpOnly spins up the solved wind: coupling/mode must be oneWay or twoWay, "
+               "got prescribed"
+            << exit(FatalIOError);
+    }
+    const double endTime = runTime.endTime().value();
+    if (!(endTime > 0.0))
+    {
+        FatalIOErrorInFunction(runTime.controlDict())
+            << "endTime in file " << runTime.controlDict().name().c_str()
+            << " must be > 0 (the observation window in s), got " << endTime << exit(FatalIOError);
+    }
+    RunOptions options;
+    options.caseDir = runTime.globalPath();
+    options.endTime = endTime;
+    options.stopAfter = stopAfter;
+    // Grains and bonds are written for ParaView every writeInterval of simulated time [s].
+    options.vtkInterval =
+        args.found("noVTK") ? 0.0 : runTime.controlDict().getOrDefault<scalar>("writeInterval", 0);
+    options.restart = args.found("restart");
+    options.spinUpOnly = args.found("spinUpOnly");
+    return options;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -320,42 +363,8 @@ int main(int argc, char* argv[])
     const IOdictionary demProperties(IOobject("demProperties", runTime.constant(), runTime,
                                               IOobject::MUST_READ, IOobject::NO_WRITE, false));
     const entrain::CaseSettings settings = entrain::readCaseSettings(demProperties);
-    const long stopAfter = args.getOrDefault<label>("stopAfter", 0);
-    if (stopAfter < 0)
-    {
-        FatalErrorInFunction << "-stopAfter must be >= 0, got " << stopAfter << exit(FatalError);
-    }
+    const RunOptions options = readOptions(args, runTime, settings, demProperties);
     const bool fluidOnly = args.found("fluidOnly");
-    if (fluidOnly && !settings.coupling.coupled())
-    {
-        FatalIOErrorInFunction(demProperties.subDict("coupling"))
-            << "-fluidOnly runs the solved wind alone: coupling/mode must be oneWay or twoWay, "
-               "got prescribed"
-            << exit(FatalIOError);
-    }
-    if (args.found("spinUpOnly") && !settings.coupling.coupled())
-    {
-        FatalIOErrorInFunction(demProperties.subDict("coupling"))
-            << "-spinUpOnly spins up the solved wind: coupling/mode must be oneWay or twoWay, "
-               "got prescribed"
-            << exit(FatalIOError);
-    }
-    const double endTime = runTime.endTime().value();
-    if (!(endTime > 0.0))
-    {
-        FatalIOErrorInFunction(runTime.controlDict())
-            << "endTime in file " << runTime.controlDict().name().c_str()
-            << " must be > 0 (the observation window in s), got " << endTime << exit(FatalIOError);
-    }
-    RunOptions options;
-    options.caseDir = runTime.globalPath();
-    options.endTime = endTime;
-    options.stopAfter = stopAfter;
-    // Grains and bonds are written for ParaView every writeInterval of simulated time [s].
-    options.vtkInterval =
-        args.found("noVTK") ? 0.0 : runTime.controlDict().getOrDefault<scalar>("writeInterval", 0);
-    options.restart = args.found("restart");
-    options.spinUpOnly = args.found("spinUpOnly");
     const std::string& caseDir = options.caseDir;
     try
     {

@@ -89,3 +89,9 @@ foreach(_dim 2 3)
       TIMEOUT 300)
   endforeach()
 endforeach()
+
+# Unit tests of the coupling layer's own helpers (the JSON reader).
+add_executable(foamCouplingTests TestJsonReader.C)
+target_link_libraries(foamCouplingTests PRIVATE foamCoupling GTest::gtest_main)
+target_compile_options(foamCouplingTests PRIVATE ${ENTRAIN_CXX_WARNINGS})
+gtest_discover_tests(foamCouplingTests PROPERTIES LABELS foam)

@@ -1,0 +1,147 @@
+// Model selection by name (dem/models/): the tables list their models, an unknown name throws
+// naming the key and the valid models, each model reads and checks its own coefficients, and a
+// law selected by name is the one the engine's force loop uses.
+#include "TestHelpers.H"
+
+#include "Entrainment.H"
+#include "models/BondModels.H"
+#include "models/ContactModels.H"
+#include "models/DragModels.H"
+#include "models/TurbulenceModels.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace dem;
+using namespace dem::test;
+
+namespace
+{
+MapCoefficients contactCoeffs(double kn)
+{
+    MapCoefficients c("contact/linearSpringDashpotCoeffs");
+    c.set("normalStiffness", kn).set("tangentialStiffness", 3e5);
+    c.set("normalDampingRatio", 0.1).set("tangentialDampingRatio", 0.15).set("friction", 0.4);
+    return c;
+}
+
+// The message of the InputError that f throws ("" if none).
+template <class F> std::string inputError(F&& f, std::string* key = nullptr)
+{
+    try
+    {
+        f();
+    }
+    catch (const InputError& e)
+    {
+        if (key)
+        {
+            *key = e.key();
+        }
+        return e.what();
+    }
+    return "";
+}
+} // namespace
+
+TEST(Models, TablesListTheirModels)
+{
+    EXPECT_EQ(ContactModels::names(), std::vector<std::string>{"linearSpringDashpot"});
+    EXPECT_EQ(BondModels::names(), std::vector<std::string>{"parallelBond"});
+    EXPECT_EQ(DragModels::names(), std::vector<std::string>{"schillerNaumann"});
+    EXPECT_EQ(TurbulenceModels::names(), std::vector<std::string>{"none"});
+}
+
+TEST(Models, AnUnknownNameNamesTheKeyAndTheValidModels)
+{
+    const MapCoefficients none;
+    std::string key;
+    const std::string what =
+        inputError([&] { ContactModels::read("contact/model", "bogus", none); }, &key);
+    EXPECT_EQ(key, "contact/model");
+    EXPECT_NE(what.find("unknown model 'bogus'"), std::string::npos) << what;
+    EXPECT_NE(what.find("valid models: linearSpringDashpot"), std::string::npos) << what;
+    EXPECT_NE(inputError([&] { DragModels::read("wind/dragModel", "stokes", none); })
+                  .find("valid models: schillerNaumann"),
+              std::string::npos);
+    EXPECT_NE(inputError([&] { BondModels::read("crust/bondModel", "glue", none); })
+                  .find("valid models: parallelBond"),
+              std::string::npos);
+}
+
+TEST(Models, LinearSpringDashpotReadsAndChecksItsCoefficients)
+{
+    const auto law = std::get<LinearSpringDashpot>(
+        ContactModels::read("contact/model", "linearSpringDashpot", contactCoeffs(1e5)));
+    EXPECT_EQ(law.coeffs().normalStiffness, 1e5);
+    EXPECT_EQ(law.coeffs().tangentialStiffness, 3e5);
+    EXPECT_EQ(law.coeffs().friction, 0.4);
+    std::string key;
+    MapCoefficients bad = contactCoeffs(-1.0);
+    inputError([&] { LinearSpringDashpot::read(bad); }, &key);
+    EXPECT_EQ(key, "contact/linearSpringDashpotCoeffs/normalStiffness");
+    MapCoefficients missing("contact");
+    missing.set("normalStiffness", 1e5);
+    inputError([&] { LinearSpringDashpot::read(missing); }, &key);
+    EXPECT_EQ(key, "contact/tangentialStiffness");
+}
+
+TEST(Models, ParallelBondRefusesAnInvertedStrengthRange)
+{
+    MapCoefficients c("crust/parallelBondCoeffs");
+    c.set("youngsModulus", 1e6).set("stiffnessRatio", 1).set("shearStrength", 4e4, 5e4);
+    c.set("normalStrength", 5e4, 4e4);
+    std::string key;
+    const std::string what = inputError([&] { ParallelBond::read(c); }, &key);
+    EXPECT_EQ(key, "crust/parallelBondCoeffs/normalStrength");
+    EXPECT_NE(what.find("min <= max"), std::string::npos) << what;
+    c.set("normalStrength", 4e4, 5e4);
+    const ParallelBond law = ParallelBond::read(c);
+    EXPECT_EQ(law.meanNormalStrength(), 4.5e4);
+    EXPECT_DOUBLE_EQ(law.normalStiffness(1e-4, 1e-4), 1e6 / 2e-4); // E / L
+}
+
+template <class T> class SelectedLaw : public ::testing::Test
+{
+};
+TYPED_TEST_SUITE(SelectedLaw, Dimensions);
+
+// Two grains pressed together at rest: the spring energy is kn stiffnessScale overlap^2 / 2 and
+// the normal force kn stiffnessScale overlap, with the kn of the coefficients the law was read
+// from (not the default's 2e6).
+TYPED_TEST(SelectedLaw, TheEngineUsesTheLawReadByName)
+{
+    constexpr int D = TypeParam::value;
+    const double kn = 1e5, scale = 0.5, overlap = 1e-3 * diameter;
+    MapCoefficients coeffs = contactCoeffs(kn);
+    coeffs.set("normalDampingRatio", 0.0); // no dashpot: the force is the spring's alone
+    const ContactModel law = ContactModels::read("contact/model", "linearSpringDashpot", coeffs);
+    EngineSettings<D> s;
+    s.gravity.setZero();
+    s.stiffnessScale = scale;
+    Simulation<D> sim(box<D>(40 * diameter, 40 * diameter, 40 * diameter), law, s);
+    const double mid = 20 * diameter;
+    sim.addGrain(vec<D>(mid - 0.5 * (diameter - overlap), mid, mid), radius, density);
+    sim.addGrain(vec<D>(mid + 0.5 * (diameter - overlap), mid, mid), radius, density);
+    EXPECT_EQ(sim.normalStiffness(), kn * scale);
+    EXPECT_STREQ(sim.contact().name(), "linearSpringDashpot");
+    sim.refreshNeighbours();
+    const double energy = 0.5 * kn * scale * overlap * overlap;
+    EXPECT_NEAR(sim.energy().elastic, energy, 1e-12 * energy);
+    // One step of a thousandth of the stable limit moves the grains by about 1e-7 of the overlap.
+    sim.setTimeStep(1e-3 * sim.criticalTimeStep());
+    sim.step();
+    const double expected = kn * scale * overlap;
+    EXPECT_NEAR(-sim.particles().force[0][0], expected, 1e-5 * expected);
+    EXPECT_NEAR(sim.particles().force[1][0], expected, 1e-5 * expected);
+}
+
+TEST(Models, SchillerNaumannIsTheDragLawsCorrection)
+{
+    const SchillerNaumann law;
+    EXPECT_EQ(law.correction(0.5), 1.0);
+    EXPECT_NEAR(law.correction(10.0), 1.0 + 0.15 * std::pow(10.0, 0.687), 1e-12);
+    EXPECT_FALSE(NoTurbulence::active);
+    EXPECT_TRUE((NoTurbulence{}.fluctuation<3>(0, Vec<3>::Zero(), 0.0).isZero()));
+}
