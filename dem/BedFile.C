@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -53,6 +54,25 @@ public:
         else
         {
             putVec<3>(s);
+        }
+    }
+    // A per-grain field's value: an integer or a group as itself, a vector by components.
+    template <class T> void putValue(const T& v)
+    {
+        if constexpr (std::is_enum_v<T>)
+        {
+            put(static_cast<std::underlying_type_t<T>>(v));
+        }
+        else if constexpr (std::is_arithmetic_v<T>)
+        {
+            put(v);
+        }
+        else
+        {
+            for (Eigen::Index a = 0; a < v.size(); ++a)
+            {
+                put(v[a]);
+            }
         }
     }
     const std::vector<char>& data() const { return buffer_; }
@@ -107,6 +127,29 @@ public:
         else
         {
             return getVec<3>(what);
+        }
+    }
+    // A per-grain field's value as putValue wrote it; floating-point values must be finite.
+    template <class T> void getValue(T& v, const char* what)
+    {
+        if constexpr (std::is_enum_v<T>)
+        {
+            v = static_cast<T>(get<std::underlying_type_t<T>>());
+        }
+        else if constexpr (std::is_floating_point_v<T>)
+        {
+            v = getFinite(what);
+        }
+        else if constexpr (std::is_integral_v<T>)
+        {
+            v = get<T>();
+        }
+        else
+        {
+            for (Eigen::Index a = 0; a < v.size(); ++a)
+            {
+                v[a] = getFinite(what);
+            }
         }
     }
     std::string getText(const char* what)
@@ -178,6 +221,18 @@ Reader open(const std::string& path)
     return r;
 }
 
+template <class T> bool isZero(const T& v)
+{
+    if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>)
+    {
+        return v == T{};
+    }
+    else
+    {
+        return (v.array() == 0.0).all();
+    }
+}
+
 BedFileInfo getInfo(Reader& r)
 {
     BedFileInfo info;
@@ -227,20 +282,24 @@ void writeBed(const std::string& path, const Simulation<D>& sim, const BedFileIn
     w.put(sim.time());
     w.put(static_cast<std::int64_t>(sim.steps()));
     w.put(static_cast<std::int64_t>(sim.bondsBroken()));
+    // A grain's record is its saved fields in the table's order (Simulation::forEachGrainField):
+    // id, group, radius, mass, fixed (one byte), position, velocity, angular velocity, force,
+    // torque, the bottom and top wall springs; BedFile.GrainRecordHasTheLayoutOfVersions1And2
+    // holds it to the format.
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        w.put(static_cast<std::int64_t>(p.id[i]));
-        w.put(static_cast<std::uint8_t>(p.group[i]));
-        w.put(p.radius[i]);
-        w.put(p.mass[i]);
-        w.put(static_cast<std::uint8_t>(p.inverseMass[i] == 0.0)); // fixed
-        w.putVec<D>(p.position[i]);
-        w.putVec<D>(p.velocity[i]);
-        w.putSpin<D>(p.angularVelocity[i]);
-        w.putVec<D>(p.force[i]);
-        w.putSpin<D>(p.torque[i]);
-        w.putVec<D>(sim.wallShear(0)[i]);
-        w.putVec<D>(sim.wallShear(1)[i]);
+        sim.forEachGrainField(
+            [&](const auto& values, const GrainField& field)
+            {
+                if (field.has(GrainField::saved))
+                {
+                    w.putValue(values[i]);
+                }
+                else if (field.has(GrainField::savedAsFixed))
+                {
+                    w.put(static_cast<std::uint8_t>(isZero(values[i])));
+                }
+            });
     }
     for (const auto& c : contacts)
     {
@@ -309,30 +368,33 @@ Simulation<D> readBed(const std::string& path, const ContactParameters& contact,
     Simulation<D> sim(box, contact, settings);
     auto& p = sim.particles();
     std::vector<bool> fixed;
+    // Each grain is appended to every per-grain array (the simulation is new: its forces are not
+    // valid yet, and restoreState below rebuilds the list). What the file does not hold starts at
+    // zero, as in a grain just added.
     for (long n = 0; n < info.grains; ++n)
     {
-        const auto id = r.get<std::int64_t>();
-        const auto group = static_cast<Group>(r.get<std::uint8_t>());
-        const double radius = r.getFinite("radius");
-        const double mass = r.getFinite("mass");
-        fixed.push_back(r.get<std::uint8_t>() != 0);
-        const Vec<D> x = r.getVec<D>("position");
-        if (!(radius > 0.0) || !(mass > 0.0))
+        bool fixedGrain = false;
+        sim.forEachGrainField(
+            [&](auto& values, const GrainField& field)
+            {
+                using T = typename std::decay_t<decltype(values)>::value_type;
+                values.push_back(zeroValue<T>());
+                if (field.has(GrainField::saved))
+                {
+                    r.getValue(values.back(), field.name);
+                }
+                else if (field.has(GrainField::savedAsFixed))
+                {
+                    fixedGrain = r.get<std::uint8_t>() != 0;
+                }
+            });
+        const std::size_t i = p.size() - 1;
+        if (!(p.radius[i] > 0.0) || !(p.mass[i] > 0.0))
         {
             throw BedFileError(path, "corrupted: a grain with a radius or mass <= 0");
         }
-        const std::size_t i =
-            sim.addGrain(x, radius, mass / Particles<D>::sphereMass(radius, 1.0), group);
-        p.mass[i] = mass; // exactly as saved (the density above may round)
-        p.inverseMass[i] = 1.0 / mass;
-        p.inverseInertia[i] = 1.0 / (0.4 * mass * radius * radius);
-        p.id[i] = id;
-        p.velocity[i] = r.getVec<D>("velocity");
-        p.angularVelocity[i] = r.getSpin<D>("angular velocity");
-        p.force[i] = r.getVec<D>("force");
-        p.torque[i] = r.getSpin<D>("torque");
-        sim.wallShear(0)[i] = r.getVec<D>("wall spring");
-        sim.wallShear(1)[i] = r.getVec<D>("wall spring");
+        p.setMass(i, p.mass[i]); // the inverse mass and inertia; a fixed grain is fixed below
+        fixed.push_back(fixedGrain);
     }
     std::vector<ContactRecord<D>> contacts(contactCount);
     for (auto& c : contacts)

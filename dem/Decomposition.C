@@ -5,6 +5,7 @@
 #include "Error.H"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -19,16 +20,41 @@ namespace dem
 
 namespace
 {
-// Every message is an array of doubles; ids travel as doubles, exact below 2^53.
+// Every message is an array of doubles; ids, groups and flags travel as doubles, exact below 2^53.
+template <class T> constexpr bool isNumber = std::is_arithmetic_v<T> || std::is_enum_v<T>;
+
+// Doubles in a value of a per-grain field: one for a number, one per component for a vector.
+template <class T> constexpr std::size_t components()
+{
+    if constexpr (isNumber<T>)
+    {
+        return 1;
+    }
+    else
+    {
+        return static_cast<std::size_t>(T::SizeAtCompileTime);
+    }
+}
+
 struct Writer
 {
     std::vector<double>& out;
-    void put(double v) { out.push_back(v); }
-    template <class Derived> void put(const Eigen::MatrixBase<Derived>& v)
+    template <class T> void put(const T& v)
     {
-        for (Eigen::Index k = 0; k < v.size(); ++k)
+        if constexpr (std::is_enum_v<T>)
         {
-            out.push_back(v[k]);
+            out.push_back(static_cast<double>(static_cast<std::underlying_type_t<T>>(v)));
+        }
+        else if constexpr (std::is_arithmetic_v<T>)
+        {
+            out.push_back(static_cast<double>(v));
+        }
+        else
+        {
+            for (Eigen::Index k = 0; k < v.size(); ++k)
+            {
+                out.push_back(v[k]);
+            }
         }
     }
 };
@@ -39,11 +65,15 @@ struct Reader
     std::size_t at = 0;
     double get() { return in[at++]; }
     std::int64_t id() { return static_cast<std::int64_t>(get()); }
-    template <class V> void get(V& v)
+    template <class T> void get(T& v)
     {
-        if constexpr (std::is_same_v<V, double>)
+        if constexpr (std::is_enum_v<T>)
         {
-            v = get();
+            v = static_cast<T>(static_cast<std::underlying_type_t<T>>(get()));
+        }
+        else if constexpr (std::is_arithmetic_v<T>)
+        {
+            v = static_cast<T>(get());
         }
         else
         {
@@ -69,48 +99,80 @@ enum Tag : int
     tagForces = 704
 };
 
-// What a ghost needs: its identity, its inertia, its kinematic state and its wind state.
-template <int D> void putGrain(Writer& w, const Particles<D>& p, std::size_t i, const Vec<D>& x)
+template <class Values> using ValueOf = typename std::decay_t<Values>::value_type;
+
+// The fields of grain i that carry the flag (GrainField), in table order: what a migrating grain
+// takes along (migrates) or what its ghost needs (ghosted).
+template <int D>
+void putGrain(Writer& w, const Simulation<D>& sim, std::size_t i, GrainField::Flag which)
 {
-    w.put(static_cast<double>(p.id[i]));
-    w.put(static_cast<double>(p.group[i]));
-    w.put(p.radius[i]);
-    w.put(p.mass[i]);
-    w.put(p.inverseMass[i]);
-    w.put(p.inverseInertia[i]);
-    w.put(x);
-    w.put(p.velocity[i]);
-    w.put(p.angularVelocity[i]);
-    w.put(p.exposure[i]);
-    w.put(static_cast<double>(p.entrained[i]));
-    w.put(p.fluidVelocity[i]);
-    w.put(p.dragImpulse[i]);
+    sim.forEachGrainField(
+        [&](const auto& values, const GrainField& field)
+        {
+            if (field.has(which))
+            {
+                w.put(values[i]);
+            }
+        });
 }
 
-template <int D> void getGrain(Reader& r, Particles<D>& p)
+// Appends the grain putGrain wrote with the same flag; the fields without it start at zero.
+template <int D> void getGrain(Reader& r, Simulation<D>& sim, GrainField::Flag which)
 {
-    p.id.push_back(r.id());
-    p.group.push_back(static_cast<Group>(static_cast<int>(r.get())));
-    p.radius.push_back(r.get());
-    p.mass.push_back(r.get());
-    p.inverseMass.push_back(r.get());
-    p.inverseInertia.push_back(r.get());
-    Vec<D> x, v;
-    Spin<D> w;
-    r.get(x);
-    r.get(v);
-    r.get(w);
-    p.position.push_back(x);
-    p.velocity.push_back(v);
-    p.angularVelocity.push_back(w);
-    p.force.push_back(Vec<D>::Zero());
-    p.torque.push_back(Space<D>::zeroSpin());
-    p.exposure.push_back(r.get());
-    p.entrained.push_back(static_cast<std::uint8_t>(r.get()));
-    r.get(v);
-    p.fluidVelocity.push_back(v);
-    r.get(v);
-    p.dragImpulse.push_back(v);
+    sim.forEachGrainField(
+        [&](auto& values, const GrainField& field)
+        {
+            values.push_back(zeroValue<ValueOf<decltype(values)>>());
+            if (field.has(which))
+            {
+                r.get(values.back());
+            }
+        });
+}
+
+template <int D> std::size_t doublesPerGrain(const Simulation<D>& sim, GrainField::Flag which)
+{
+    std::size_t n = 0;
+    sim.forEachGrainField(
+        [&](const auto& values, const GrainField& field)
+        {
+            if (field.has(which))
+            {
+                n += components<ValueOf<decltype(values)>>();
+            }
+        });
+    return n;
+}
+
+// Removes the flagged grains from every per-grain array, and nothing else: the decomposition holds
+// the bonds and springs by id while it renumbers grains.
+template <int D> void eraseGrains(Simulation<D>& sim, const std::vector<bool>& remove)
+{
+    sim.forEachGrainField([&](auto& values, const GrainField&) { eraseFlagged(values, remove); });
+}
+
+// Before the grains are renumbered: the bonds and springs are with the decomposition (by id), and
+// no ghost is left.
+template <int D> void releaseBondsAndSprings(Simulation<D>& sim)
+{
+    sim.setGhosts(0);
+    sim.bonds().clear();
+    sim.forgetContactHistory();
+}
+
+// What a ghost gathered during a step, added to its owner's value (GrainField::summed).
+template <class T> void addTo(T& owner, const T& ghost)
+{
+    if constexpr (std::is_enum_v<T>)
+    {
+        assert(!"a field of enumerated values cannot be summed");
+        (void)owner;
+        (void)ghost;
+    }
+    else
+    {
+        owner += ghost;
+    }
 }
 
 template <int D> void putBond(Writer& w, const BondRecord<D>& rec)
@@ -197,14 +259,15 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlon
     {
         return; // the serial engine, untouched
     }
-    auto& p = sim.particles_;
+    auto& p = sim.particles();
     slabs_[1] = slabsAlongZ;
     slabs_[0] = size_ / slabsAlongZ;
     cell_[0] = rank_ % slabs_[0];
     cell_[1] = rank_ / slabs_[0];
     for (int a = 0; a < 2; ++a)
     {
-        const double l = a == 0 ? sim.box_.length[0] : D == 3 ? sim.box_.length[spanwiseAxis] : 0.0;
+        const double l =
+            a == 0 ? sim.box().length[0] : D == 3 ? sim.box().length[spanwiseAxis] : 0.0;
         bounds_[a].resize(slabs_[a] + 1);
         for (int k = 0; k <= slabs_[a]; ++k)
         {
@@ -219,7 +282,7 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlon
         x.reserve(p.size());
         for (const auto& xi : p.position)
         {
-            x.push_back(sim.box_.wrap(xi)[0]);
+            x.push_back(sim.box().wrap(xi)[0]);
         }
         std::sort(x.begin(), x.end());
         for (int k = 1; k < slabs_[0]; ++k)
@@ -238,11 +301,8 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlon
     }
     MPI_Allreduce(MPI_IN_PLACE, &smallest, 1, MPI_DOUBLE, MPI_MIN, comm_);
     MPI_Allreduce(MPI_IN_PLACE, &largest, 1, MPI_DOUBLE, MPI_MAX, comm_);
-    if (sim.skin_ <= 0.0)
-    {
-        sim.skin_ = sim.settings_.skin > 0.0 ? sim.settings_.skin : 0.1 * 2.0 * smallest;
-    }
-    cutoff_ = 2.0 * largest + sim.skin_;
+    sim.chooseSkin(smallest);
+    cutoff_ = 2.0 * largest + sim.skin();
     double narrowest[2] = {HUGE_VAL, HUGE_VAL};
     for (int a = 0; a < 2; ++a)
     {
@@ -294,16 +354,14 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlon
     std::unordered_set<std::int64_t> owned;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        p.position[i] = sim.box_.wrap(p.position[i]);
+        p.position[i] = sim.box().wrap(p.position[i]);
         remove[i] = ownerOf(p.position[i]) != rank_;
         if (!remove[i])
         {
             owned.insert(p.id[i]);
         }
     }
-    p.removeIf(remove);
-    eraseFlagged(sim.wallShear_[0], remove);
-    eraseFlagged(sim.wallShear_[1], remove);
+    eraseGrains(sim, remove);
     auto notMine = [&](std::int64_t a, std::int64_t b) { return !owned.count(std::min(a, b)); };
     contacts_.erase(std::remove_if(contacts_.begin(), contacts_.end(),
                                    [&](const auto& c) { return notMine(c.idA, c.idB); }),
@@ -313,12 +371,10 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlon
                                 { return b.bond.broken || notMine(b.idI, b.idJ); }),
                  bonds_.end());
     stashed_ = true;
-    sim.bonds_.clear();
-    sim.list_.forgetHistory();
-    sim.ghosts_ = 0;
+    releaseBondsAndSprings(sim);
     if (rank_ != 0)
     {
-        sim.bondsBroken_ = 0; // the count is summed over the ranks
+        sim.setBondsBroken(0); // the count is summed over the ranks
     }
     sim.setExchange(this);
 }
@@ -328,9 +384,9 @@ template <int D> Decomposition<D>::~Decomposition()
     if (size_ > 1)
     {
         // Left behind: this rank's grains alone, as a serial simulation of its part.
-        std::vector<bool> ghost(sim_.particles_.size(), false);
+        std::vector<bool> ghost(sim_.particles().size(), false);
         std::fill(ghost.begin() + sim_.ownedGrains(), ghost.end(), true);
-        sim_.ghosts_ = 0;
+        sim_.setGhosts(0);
         sim_.removeGrains(ghost);
         sim_.setExchange(nullptr);
     }
@@ -358,7 +414,7 @@ template <int D> double Decomposition<D>::distanceToPart(const VecD& x, int q) c
     // Along each divided axis the distance to q's interval across the periodic side; the larger.
     auto along = [&](double coordinate, int axis, const std::vector<double>& bounds, int k)
     {
-        const double l = sim_.box_.length[axis];
+        const double l = sim_.box().length[axis];
         double d = coordinate - 0.5 * (bounds[k] + bounds[k + 1]);
         d -= l * std::round(d / l);
         return std::max(0.0, std::abs(d) - 0.5 * (bounds[k + 1] - bounds[k]));
@@ -374,9 +430,7 @@ template <int D> double Decomposition<D>::distanceToPart(const VecD& x, int q) c
 
 template <int D> std::vector<ContactRecord<D>> Decomposition<D>::localContacts() const
 {
-    const auto& list = sim_.list_;
-    const auto& p = sim_.particles_;
-    if (list.offset.size() != p.size() + 1)
+    if (sim_.neighbours().offset.size() != sim_.particles().size() + 1)
     {
         return {}; // no list of these grains yet
     }
@@ -385,10 +439,10 @@ template <int D> std::vector<ContactRecord<D>> Decomposition<D>::localContacts()
 
 template <int D> std::vector<BondRecord<D>> Decomposition<D>::localBonds() const
 {
-    const auto& p = sim_.particles_;
+    const auto& p = sim_.particles();
     std::vector<BondRecord<D>> out;
-    out.reserve(sim_.bonds_.size());
-    for (const auto& b : sim_.bonds_)
+    out.reserve(sim_.bonds().size());
+    for (const auto& b : sim_.bonds())
     {
         out.push_back({p.id[b.i], p.id[b.j], b});
     }
@@ -418,23 +472,17 @@ template <int D> void Decomposition<D>::redistribute(Simulation<D>& sim)
     redistributeStart_ = now();
     stash();
     ++traffic_.rebuilds;
-    auto& p = sim.particles_;
-    const std::size_t owned = sim.ownedGrains();
-    std::vector<bool> ghost(p.size(), false);
-    std::fill(ghost.begin() + owned, ghost.end(), true);
-    p.removeIf(ghost);
-    eraseFlagged(sim.wallShear_[0], ghost);
-    eraseFlagged(sim.wallShear_[1], ghost);
-    sim.ghosts_ = 0;
-    sim.bonds_.clear();
-    sim.list_.forgetHistory();
+    std::vector<bool> ghost(sim.particles().size(), false);
+    std::fill(ghost.begin() + sim.ownedGrains(), ghost.end(), true);
+    eraseGrains(sim, ghost);
+    releaseBondsAndSprings(sim);
     migrate();
     sendGhosts();
 }
 
 template <int D> void Decomposition<D>::migrate()
 {
-    auto& p = sim_.particles_;
+    const auto& p = sim_.particles();
     const std::size_t slots = neighbours_.size();
     std::vector<std::vector<int>> leavers(slots);
     std::unordered_map<std::int64_t, int> leaving; // id -> neighbour slot
@@ -485,11 +533,7 @@ template <int D> void Decomposition<D>::migrate()
         w.put(static_cast<double>(leavers[k].size()));
         for (int i : leavers[k])
         {
-            putGrain(w, p, i, p.position[i]);
-            w.put(p.force[i]);
-            w.put(p.torque[i]);
-            w.put(sim_.wallShear_[0][i]);
-            w.put(sim_.wallShear_[1][i]);
+            putGrain(w, sim_, i, GrainField::migrates);
         }
         w.put(static_cast<double>(contactsOut[k].size()));
         for (const auto& c : contactsOut[k])
@@ -503,9 +547,7 @@ template <int D> void Decomposition<D>::migrate()
         }
         traffic_.migrated += static_cast<long>(leavers[k].size());
     }
-    p.removeIf(remove);
-    eraseFlagged(sim_.wallShear_[0], remove);
-    eraseFlagged(sim_.wallShear_[1], remove);
+    eraseGrains(sim_, remove);
 
     const auto in = exchange(out, tagMigrate);
     for (const auto& buffer : in)
@@ -514,14 +556,7 @@ template <int D> void Decomposition<D>::migrate()
         const auto grains = static_cast<long>(r.get());
         for (long g = 0; g < grains; ++g)
         {
-            getGrain(r, p);
-            r.get(p.force.back());
-            r.get(p.torque.back());
-            VecD s0, s1;
-            r.get(s0);
-            r.get(s1);
-            sim_.wallShear_[0].push_back(s0);
-            sim_.wallShear_[1].push_back(s1);
+            getGrain(r, sim_, GrainField::migrates);
         }
         const auto springs = static_cast<long>(r.get());
         for (long c = 0; c < springs; ++c)
@@ -538,7 +573,7 @@ template <int D> void Decomposition<D>::migrate()
 
 template <int D> void Decomposition<D>::sendGhosts()
 {
-    auto& p = sim_.particles_;
+    const auto& p = sim_.particles();
     const std::size_t owned = p.size();
     std::vector<std::vector<double>> out(neighbours_.size());
     for (std::size_t k = 0; k < neighbours_.size(); ++k)
@@ -550,7 +585,7 @@ template <int D> void Decomposition<D>::sendGhosts()
             if (distanceToPart(p.position[i], neighbours_[k]) < cutoff_)
             {
                 sendList_[k].push_back(static_cast<int>(i));
-                putGrain(w, p, i, p.position[i]);
+                putGrain(w, sim_, i, GrainField::ghosted);
             }
         }
     }
@@ -561,19 +596,16 @@ template <int D> void Decomposition<D>::sendGhosts()
         Reader r{in[k]};
         while (r.at < in[k].size())
         {
-            getGrain(r, p);
-            sim_.wallShear_[0].push_back(VecD::Zero());
-            sim_.wallShear_[1].push_back(VecD::Zero());
+            getGrain(r, sim_, GrainField::ghosted);
         }
         ghostCount_[k] = p.size() - ghostBegin_[k];
     }
-    sim_.ghosts_ = p.size() - owned;
+    sim_.setGhosts(p.size() - owned);
 }
 
 template <int D> void Decomposition<D>::afterBuild(Simulation<D>& sim)
 {
-    auto& p = sim.particles_;
-    auto& list = sim.list_;
+    const auto& p = sim.particles();
     const int owned = static_cast<int>(sim.ownedGrains());
     std::unordered_map<std::int64_t, int> index;
     index.reserve(2 * p.size());
@@ -583,31 +615,7 @@ template <int D> void Decomposition<D>::afterBuild(Simulation<D>& sim)
     }
 
     // Keep the pairs whose lower-id grain is owned here: each pair is computed on one rank.
-    const int rows = static_cast<int>(list.offset.size()) - 1;
-    int kept = 0;
-    for (int i = 0, begin = 0; i < rows; ++i)
-    {
-        const int end = list.offset[i + 1];
-        for (int k = begin; k < end; ++k)
-        {
-            const int j = list.partner[k];
-            const int lower = p.id[i] < p.id[j] ? i : j;
-            if (lower < owned)
-            {
-                list.partner[kept] = j;
-                list.image[kept] = list.image[k];
-                list.shear[kept] = list.shear[k];
-                list.sqrtEffectiveMass[kept] = list.sqrtEffectiveMass[k];
-                ++kept;
-            }
-        }
-        begin = end;
-        list.offset[i + 1] = kept;
-    }
-    list.partner.resize(kept);
-    list.image.resize(kept);
-    list.shear.resize(kept);
-    list.sqrtEffectiveMass.resize(kept);
+    sim.keepPairs([&](int i, int j) { return (p.id[i] < p.id[j] ? i : j) < owned; });
 
     // Springs by id. A pair no longer in the list has moved apart: its spring is gone, as in a
     // serial rebuild.
@@ -618,7 +626,7 @@ template <int D> void Decomposition<D>::afterBuild(Simulation<D>& sim)
         {
             continue;
         }
-        list.setSpring(a->second, b->second, c.shear); // false: the pair moved apart
+        sim.setSpring(a->second, b->second, c.shear); // false: the pair moved apart
     }
     for (const auto& rec : bonds_)
     {
@@ -633,7 +641,7 @@ template <int D> void Decomposition<D>::afterBuild(Simulation<D>& sim)
         Bond<D> bond = rec.bond;
         bond.i = a->second;
         bond.j = b->second;
-        sim.bonds_.push_back(bond);
+        sim.bonds().push_back(bond);
     }
     contacts_.clear();
     bonds_.clear();
@@ -643,60 +651,84 @@ template <int D> void Decomposition<D>::afterBuild(Simulation<D>& sim)
 
 template <int D> void Decomposition<D>::updateGhosts(Simulation<D>& sim)
 {
-    auto& p = sim.particles_;
+    // Field by field: each message holds one field of all the grains sent, then the next.
+    constexpr auto update = GrainField::followsOwner;
+    const std::size_t perGrain = doublesPerGrain(sim, update);
     std::vector<std::vector<double>> out(neighbours_.size());
     for (std::size_t k = 0; k < neighbours_.size(); ++k)
     {
         Writer w{out[k]};
-        out[k].reserve(sendList_[k].size() * (2 * D + (D == 2 ? 1 : 3)));
-        for (int i : sendList_[k])
-        {
-            w.put(p.position[i]);
-            w.put(p.velocity[i]);
-            w.put(p.angularVelocity[i]);
-        }
+        out[k].reserve(sendList_[k].size() * perGrain);
+        sim.forEachGrainField(
+            [&](const auto& values, const GrainField& field)
+            {
+                if (field.has(update))
+                {
+                    for (int i : sendList_[k])
+                    {
+                        w.put(values[i]);
+                    }
+                }
+            });
     }
     const auto in = exchange(out, tagUpdate);
     for (std::size_t k = 0; k < neighbours_.size(); ++k)
     {
         Reader r{in[k]};
-        for (std::size_t g = ghostBegin_[k]; g < ghostBegin_[k] + ghostCount_[k]; ++g)
-        {
-            r.get(p.position[g]);
-            r.get(p.velocity[g]);
-            r.get(p.angularVelocity[g]);
-        }
+        sim.forEachGrainField(
+            [&](auto& values, const GrainField& field)
+            {
+                if (field.has(update))
+                {
+                    for (std::size_t g = ghostBegin_[k]; g < ghostBegin_[k] + ghostCount_[k]; ++g)
+                    {
+                        r.get(values[g]);
+                    }
+                }
+            });
     }
     ++traffic_.ghostSteps;
 }
 
 template <int D> void Decomposition<D>::returnGhostForces(Simulation<D>& sim)
 {
-    auto& p = sim.particles_;
+    // Field by field, as in updateGhosts.
+    constexpr auto summed = GrainField::summed;
+    const std::size_t perGrain = doublesPerGrain(sim, summed);
     std::vector<std::vector<double>> out(neighbours_.size());
     for (std::size_t k = 0; k < neighbours_.size(); ++k)
     {
         Writer w{out[k]};
-        out[k].reserve(ghostCount_[k] * (D + (D == 2 ? 1 : 3)));
-        for (std::size_t g = ghostBegin_[k]; g < ghostBegin_[k] + ghostCount_[k]; ++g)
-        {
-            w.put(p.force[g]);
-            w.put(p.torque[g]);
-        }
+        out[k].reserve(ghostCount_[k] * perGrain);
+        sim.forEachGrainField(
+            [&](const auto& values, const GrainField& field)
+            {
+                if (field.has(summed))
+                {
+                    for (std::size_t g = ghostBegin_[k]; g < ghostBegin_[k] + ghostCount_[k]; ++g)
+                    {
+                        w.put(values[g]);
+                    }
+                }
+            });
     }
     const auto in = exchange(out, tagForces);
     for (std::size_t k = 0; k < neighbours_.size(); ++k)
     {
         Reader r{in[k]};
-        for (int i : sendList_[k])
-        {
-            VecD f;
-            Spin<D> t;
-            r.get(f);
-            r.get(t);
-            p.force[i] += f;
-            p.torque[i] += t;
-        }
+        sim.forEachGrainField(
+            [&](auto& values, const GrainField& field)
+            {
+                if (field.has(summed))
+                {
+                    for (int i : sendList_[k])
+                    {
+                        ValueOf<decltype(values)> ghost;
+                        r.get(ghost);
+                        addTo(values[i], ghost);
+                    }
+                }
+            });
     }
 }
 
@@ -844,70 +876,50 @@ template <int D> std::vector<double> Decomposition<D>::gather(const std::vector<
 template <int D> Simulation<D> Decomposition<D>::gatherSimulation() const
 {
     // The grains with their wall springs, sorted by id.
-    const auto& p = sim_.particles_;
     std::vector<double> local;
     Writer w{local};
     for (std::size_t i = 0; i < sim_.ownedGrains(); ++i)
     {
-        putGrain(w, p, i, sim_.box_.wrap(p.position[i]));
-        w.put(p.force[i]);
-        w.put(p.torque[i]);
-        w.put(sim_.wallShear_[0][i]);
-        w.put(sim_.wallShear_[1][i]);
+        putGrain(w, sim_, i, GrainField::migrates);
     }
     const auto all = gatherToRoot(local, comm_);
     const auto bonds = gatherBonds();
     const auto contacts = gatherContacts();
     const std::size_t broken = globalBondsBroken();
 
-    Simulation<D> whole(sim_.box_, sim_.contact_, sim_.settings_);
+    Simulation<D> whole = sim_.copyWithoutGrains();
     if (rank_ != 0)
     {
         return whole;
     }
-    auto& q = whole.particles_;
-    std::vector<VecD> shear[2];
     Reader r{all};
     while (r.at < all.size())
     {
-        getGrain(r, q);
-        r.get(q.force.back());
-        r.get(q.torque.back());
-        for (auto& s : shear)
-        {
-            s.emplace_back();
-            r.get(s.back());
-        }
+        getGrain(r, whole, GrainField::migrates);
+    }
+    auto& q = whole.particles();
+    for (auto& x : q.position)
+    {
+        x = whole.box().wrap(x);
     }
     std::vector<std::size_t> order(q.size());
     std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return q.id[a] < q.id[b]; });
-    q.permute(order);
-    for (int wall = 0; wall < 2; ++wall)
-    {
-        for (std::size_t k = 0; k < order.size(); ++k)
-        {
-            whole.wallShear_[wall].push_back(shear[wall][order[k]]);
-        }
-    }
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return q.id[a] < q.id[b]; });
+    whole.forEachGrainField([&](auto& values, const GrainField&) { reorder(values, order); });
     std::unordered_map<std::int64_t, int> index;
     for (std::size_t i = 0; i < q.size(); ++i)
     {
         index[q.id[i]] = static_cast<int>(i);
     }
-    whole.bondParameters_ = sim_.bondParameters_;
     for (const auto& rec : bonds)
     {
         Bond<D> b = rec.bond;
         b.i = index.at(rec.idI);
         b.j = index.at(rec.idJ);
-        whole.bonds_.push_back(b);
+        whole.bonds().push_back(b);
     }
-    whole.bondsBroken_ = broken;
-    whole.skin_ = sim_.skin_;
-    whole.dt_ = sim_.dt_;
-    whole.timeStepChecked_ = sim_.timeStepChecked_;
-    whole.setTime(sim_.time_, sim_.steps_);
+    whole.setBondsBroken(broken);
     whole.restoreState(contacts);
     return whole;
 }

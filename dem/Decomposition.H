@@ -70,7 +70,7 @@ public:
     // The rank that owns a grain at x (inside the box).
     int ownerOf(const VecD& x) const;
     double cutoff() const { return cutoff_; } // [m] largest diameter + skin
-    std::size_t ghosts() const { return sim_.ghosts_; }
+    std::size_t ghosts() const { return sim_.ghosts(); }
     const Traffic& traffic() const { return traffic_; }
 
     // Sums and minima over all ranks (collective).

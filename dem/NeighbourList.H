@@ -69,6 +69,35 @@ public:
         sqrtEffectiveMass.clear();
     }
 
+    // Keeps the pairs (i, j) for which keep(i, j) is true, with their springs, in their order
+    // (a decomposition keeps the pairs this rank computes).
+    template <class Keep> void keepPairs(const Keep& keep)
+    {
+        const int rows = static_cast<int>(offset.size()) - 1;
+        int kept = 0;
+        for (int i = 0, begin = 0; i < rows; ++i)
+        {
+            const int end = offset[i + 1];
+            for (int k = begin; k < end; ++k)
+            {
+                if (keep(i, partner[k]))
+                {
+                    partner[kept] = partner[k];
+                    image[kept] = image[k];
+                    shear[kept] = shear[k];
+                    sqrtEffectiveMass[kept] = sqrtEffectiveMass[k];
+                    ++kept;
+                }
+            }
+            begin = end;
+            offset[i + 1] = kept;
+        }
+        partner.resize(kept);
+        image.resize(kept);
+        shear.resize(kept);
+        sqrtEffectiveMass.resize(kept);
+    }
+
     // Reorders the rows after the grains were reordered: new index k is old index order[k].
     void permute(const std::vector<std::size_t>& order);
 

@@ -1,15 +1,59 @@
 // Grain storage as a structure of arrays: one std::vector per property, indexed by the local
 // grain index. Physics lives elsewhere; this class only holds the data and keeps the derived
-// arrays (mass, inverse mass, inverse inertia) consistent with radius and density.
+// arrays (inverse mass, inverse inertia) consistent with mass and radius. forEachField is the one
+// list of the arrays: whatever stores, saves or sends grains iterates over it.
 #pragma once
 
 #include "Space.H"
 
 #include <cstdint>
+#include <type_traits>
 #include <vector>
 
 namespace dem
 {
+
+// What storage-level code does with a per-grain array besides keeping it in step with the others
+// (Particles::forEachField). A flag names where the array goes, so that a new array is handled by
+// every such place once its row in the table says so.
+struct GrainField
+{
+    enum Flag : unsigned
+    {
+        // In each grain's record of the bed file (dem/BedFile.C), in table order.
+        saved = 1u << 0,
+        // In the bed file as one byte, whether it is zero: a fixed grain (its value otherwise
+        // follows from the others).
+        savedAsFixed = 1u << 1,
+        // Travels with the grain to another rank, and to rank 0 when the system is gathered.
+        migrates = 1u << 2,
+        // Copied to the grain's ghosts on the neighbouring ranks at a rebuild; a ghost holds zero
+        // in the others.
+        ghosted = 1u << 3,
+        // The ghosts take the owner's value again at every step without a rebuild.
+        followsOwner = 1u << 4,
+        // Accumulated during a step: what a ghost gathered is added to its owner's value.
+        summed = 1u << 5,
+        // Follows from other fields (Particles::setMass); the bed file recomputes it.
+        derived = 1u << 6
+    };
+    const char* name; // the member's name
+    unsigned flags;
+    bool has(Flag f) const { return (flags & f) != 0; }
+};
+
+// The value a field of a new grain starts with: zero (at rest, a sand grain, id 0).
+template <class T> T zeroValue()
+{
+    if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>)
+    {
+        return T{};
+    }
+    else
+    {
+        return T::Zero();
+    }
+}
 
 // Group of a grain. Sand grains interact by contacts only; crust grains may also be bonded.
 enum class Group : std::uint8_t
@@ -41,11 +85,20 @@ public:
     std::vector<VecD> fluidVelocity;     // [m/s] coupled modes: the flow at the grain's centre
     std::vector<VecD> dragImpulse;       // [N s] coupled modes: drag impulse since last cleared
 
+    // The table of the arrays above: calls visit(array, GrainField) for each, in this order. A new
+    // per-grain array is one line here. The bed file's grain record is the saved fields in this
+    // order (id first), so a saved field's place in the table is part of the file format.
+    template <class Visitor> void forEachField(Visitor&& visit) { visitFields(*this, visit); }
+    template <class Visitor> void forEachField(Visitor&& visit) const { visitFields(*this, visit); }
+
     std::size_t size() const { return position.size(); }
     bool empty() const { return position.empty(); }
 
     // Adds a grain of the given radius [m] and density [kg/m^3] at rest; returns its index.
     std::size_t add(const VecD& x, double r, double density, Group g, std::int64_t globalId);
+    // Sets grain i's mass [kg] and what follows from it and the radius: the inverse mass and
+    // inertia of a solid sphere, I = 2/5 m r^2 (a free grain: fixGrain zeroes them again).
+    void setMass(std::size_t i, double m);
 
     void reserve(std::size_t n);
     void clear();
@@ -55,6 +108,32 @@ public:
     void permute(const std::vector<std::size_t>& order);
 
     static double sphereMass(double r, double density);
+
+private:
+    template <class Self, class Visitor> static void visitFields(Self& p, Visitor& visit)
+    {
+        using F = GrainField;
+        // A grain's own state, which its ghosts hold too.
+        constexpr unsigned state = F::migrates | F::ghosted;
+        constexpr unsigned motion = F::saved | state | F::followsOwner;
+        constexpr unsigned load = F::saved | F::migrates | F::summed; // ghosts start from zero
+        visit(p.id, F{"id", F::saved | state});
+        visit(p.group, F{"group", F::saved | state});
+        visit(p.radius, F{"radius", F::saved | state});
+        visit(p.mass, F{"mass", F::saved | state});
+        visit(p.inverseMass, F{"inverseMass", F::savedAsFixed | F::derived | state});
+        visit(p.inverseInertia, F{"inverseInertia", F::derived | state});
+        visit(p.position, F{"position", motion});
+        visit(p.velocity, F{"velocity", motion});
+        visit(p.angularVelocity, F{"angularVelocity", motion});
+        visit(p.force, F{"force", load});
+        visit(p.torque, F{"torque", load});
+        // The wind's state is not in the bed file: a run starts it afresh.
+        visit(p.exposure, F{"exposure", state});
+        visit(p.entrained, F{"entrained", state});
+        visit(p.fluidVelocity, F{"fluidVelocity", state});
+        visit(p.dragImpulse, F{"dragImpulse", state});
+    }
 };
 
 // Removes the elements of v whose flag in remove is set, keeping the order of the others.
@@ -69,6 +148,18 @@ template <class T> void eraseFlagged(std::vector<T>& v, const std::vector<bool>&
         }
     }
     v.resize(out);
+}
+
+// Reorders v so that new index k holds old index order[k].
+template <class T> void reorder(std::vector<T>& v, const std::vector<std::size_t>& order)
+{
+    std::vector<T> out;
+    out.reserve(order.size());
+    for (std::size_t k : order)
+    {
+        out.push_back(v[k]);
+    }
+    v.swap(out);
 }
 
 } // namespace dem

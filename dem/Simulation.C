@@ -941,6 +941,29 @@ template <int D> std::size_t Simulation<D>::contacts() const
     return sum / 2;
 }
 
+// ---- Storage access (Simulation.H), for a domain decomposition and the bed file ----
+
+template <int D> void Simulation<D>::chooseSkin(double smallestRadius)
+{
+    if (skin_ <= 0.0)
+    {
+        skin_ = settings_.skin > 0.0 ? settings_.skin : 0.1 * 2.0 * smallestRadius;
+    }
+}
+
+template <int D> Simulation<D> Simulation<D>::copyWithoutGrains() const
+{
+    Simulation<D> out(box_, contact_, settings_);
+    out.bondParameters_ = bondParameters_;
+    out.skin_ = skin_;
+    out.dt_ = dt_;
+    out.timeStepChecked_ = timeStepChecked_;
+    out.setTime(time_, steps_);
+    return out;
+}
+
+// ---- end of storage access ----
+
 template class Simulation<2>;
 template class Simulation<3>;
 

@@ -230,9 +230,51 @@ public:
     // Contacts of each grain with other grains (for the coordination number).
     std::vector<int> contactsPerGrain() const;
 
+    // ---- Storage access, for a domain decomposition (dem/Decomposition.H) and the bed file ----
+    // These change what they name and nothing else: no forces invalidated, no list rebuilt, no
+    // grain woken. They serve code that moves grains between simulations and keeps the rest in
+    // step itself: it renumbers the grains only between forgetContactHistory() and the next
+    // rebuild, holds bonds and springs by id meanwhile, and puts them back after the build.
+
+    // The table of per-grain arrays: Particles::forEachField, then the engine's own per-grain
+    // state, the tangential springs with the walls (what wallShear(0) and wallShear(1) return).
+    // Appending or erasing a grain through it keeps every array in step.
+    template <class Visitor> void forEachGrainField(Visitor&& visit)
+    {
+        visitGrainFields(*this, visit);
+    }
+    template <class Visitor> void forEachGrainField(Visitor&& visit) const
+    {
+        visitGrainFields(*this, visit);
+    }
+    // The last ghosts() grains are copies of grains that other ranks own (ownedGrains()).
+    std::size_t ghosts() const { return ghosts_; }
+    void setGhosts(std::size_t n) { ghosts_ = n; }
+    // Sets the Verlet skin unless it is set: from the settings, else a tenth of the smallest
+    // diameter. A decomposition passes the smallest radius on any rank, so that every rank
+    // rebuilds with the same skin (left alone, the first rebuild takes its own grains').
+    void chooseSkin(double smallestRadius);
+    // Empties the neighbour list with its springs, so that the next build carries no spring over
+    // by index (the grains are about to be renumbered).
+    void forgetContactHistory() { list_.forgetHistory(); }
+    // Right after a build: keeps the pairs (i, j) of the list for which keep(i, j) is true.
+    template <class Keep> void keepPairs(const Keep& keep) { list_.keepPairs(keep); }
+    // Sets the spring of the listed pair (i, j), seen from i; false if the pair is not listed.
+    bool setSpring(int i, int j, const VecD& spring) { return list_.setSpring(i, j, spring); }
+    // This simulation without grains or bonds: box, contact, settings, bond parameters, skin,
+    // time step (checked or not), time and step count. A decomposition gathers the whole system
+    // into one.
+    Simulation copyWithoutGrains() const;
+    // ---- end of storage access ----
+
 private:
-    // The decomposition moves grains, ghosts, springs and bonds in and out of these arrays.
-    template <int> friend class Decomposition;
+    template <class Self, class Visitor> static void visitGrainFields(Self& sim, Visitor& visit)
+    {
+        sim.particles_.forEachField(visit);
+        using F = GrainField;
+        visit(sim.wallShear_[0], F{"bottomWallSpring", F::saved | F::migrates});
+        visit(sim.wallShear_[1], F{"topWallSpring", F::saved | F::migrates});
+    }
 
     Box<D> box_;
     ContactParameters contact_;
