@@ -12,6 +12,7 @@ add_executable(demTests
   TestImpact.C
   TestTimeStep.C
   TestSleeping.C
+  TestParticles.C
 )
 target_link_libraries(demTests PRIVATE dem GTest::gtest_main)
 target_compile_options(demTests PRIVATE ${ENTRAIN_CXX_WARNINGS})

@@ -284,6 +284,136 @@ TEST(BedFile, BrokenFilesGiveClearErrors)
     EXPECT_NEAR(readBedInfo(path).nominalDiameter, diameter, 0.0);
 }
 
+namespace
+{
+// Reads the file's bytes in the order of format versions 1 and 2, independently of BedFile.C.
+class ByteCursor
+{
+public:
+    explicit ByteCursor(std::vector<char> data) : data_(std::move(data)) {}
+    template <class T> T get()
+    {
+        T v;
+        EXPECT_LE(at_ + sizeof(T), data_.size());
+        std::memcpy(&v, data_.data() + at_, sizeof(T));
+        at_ += sizeof(T);
+        return v;
+    }
+    template <int Components> Eigen::Matrix<double, Components, 1> vector()
+    {
+        Eigen::Matrix<double, Components, 1> v;
+        for (int a = 0; a < Components; ++a)
+        {
+            v[a] = get<double>();
+        }
+        return v;
+    }
+    template <int D> Spin<D> spin()
+    {
+        if constexpr (D == 2)
+        {
+            return get<double>();
+        }
+        else
+        {
+            return vector<3>();
+        }
+    }
+    void skip(std::size_t n) { at_ += n; }
+    std::size_t left() const { return data_.size() - at_; }
+
+private:
+    std::vector<char> data_;
+    std::size_t at_ = 0;
+};
+
+template <int D> Spin<D> uniformSpin(double s)
+{
+    if constexpr (D == 2)
+    {
+        return s;
+    }
+    else
+    {
+        return Spin<D>::Constant(s);
+    }
+}
+
+template <int D> void checkGrainRecordLayout()
+{
+    Simulation<D> sim(box<D>(10 * diameter, 10 * diameter), ContactParameters{});
+    sim.addGrain(vec<D>(2 * diameter, radius, 3 * diameter), radius, density);
+    sim.addGrain(vec<D>(5 * diameter, 4 * diameter, 5 * diameter), 0.9 * radius, density,
+                 Group::crust);
+    sim.fixGrain(0);
+    sim.refreshNeighbours();
+    auto& p = sim.particles();
+    // Distinct values in every saved field, and in the unsaved ones, which must not appear.
+    for (std::size_t i = 0; i < 2; ++i)
+    {
+        for (int a = 0; a < D; ++a)
+        {
+            p.velocity[i][a] = 0.1 * (i + 1) + 0.01 * a;
+            p.force[i][a] = 1e-6 * (i + 2) + 1e-7 * a;
+            sim.wallShear(0)[i][a] = 1e-9 * (i + 3) + 1e-10 * a;
+            sim.wallShear(1)[i][a] = 1e-9 * (i + 5) + 1e-10 * a;
+            p.fluidVelocity[i][a] = 99.0;
+        }
+        p.angularVelocity[i] = uniformSpin<D>(3.0 + i);
+        p.torque[i] = uniformSpin<D>(1e-9 * (i + 1));
+        p.exposure[i] = 0.5;
+    }
+    const std::string path = tempPath("bedLayout" + std::to_string(D) + ".dat");
+    writeBed(path, sim, BedFileInfo{D, diameter, density, 1, 0, 0, "r"});
+
+    ByteCursor c(bytes(path));
+    c.skip(8 + 4 + 4 + 8 + 8 + 8 + 8 + 8 + 4 + 1); // magic .. bonds, the recipe "r"
+    c.skip(8 + 8 * D + 1 + 8 + 8 + 8);             // contacts, box, top wall, time, steps, broken
+    for (std::size_t i = 0; i < 2; ++i)
+    {
+        SCOPED_TRACE("grain " + std::to_string(i));
+        EXPECT_EQ(c.get<std::int64_t>(), p.id[i]);
+        EXPECT_EQ(c.get<std::uint8_t>(), static_cast<std::uint8_t>(p.group[i]));
+        EXPECT_EQ(c.get<double>(), p.radius[i]);
+        EXPECT_EQ(c.get<double>(), p.mass[i]);
+        EXPECT_EQ(c.get<std::uint8_t>(), i == 0 ? 1 : 0); // fixed
+        EXPECT_EQ(c.vector<D>(), p.position[i]);
+        EXPECT_EQ(c.vector<D>(), p.velocity[i]);
+        EXPECT_EQ(c.spin<D>(), p.angularVelocity[i]);
+        EXPECT_EQ(c.vector<D>(), p.force[i]);
+        EXPECT_EQ(c.spin<D>(), p.torque[i]);
+        EXPECT_EQ(c.vector<D>(), sim.wallShear(0)[i]);
+        EXPECT_EQ(c.vector<D>(), sim.wallShear(1)[i]);
+    }
+    // What follows the grains: no contact, no bond, the bond parameters, the checksum.
+    c.skip(6 * 8 + 8);
+    EXPECT_EQ(c.left(), 0u);
+
+    // Read back: the saved fields as written, the others as in a grain just added.
+    const auto back = readBed<D>(path, ContactParameters{}, EngineSettings<D>{});
+    const auto& q = back.particles();
+    ASSERT_EQ(q.size(), 2u);
+    EXPECT_EQ(q.inverseMass[0], 0.0);
+    EXPECT_EQ(q.inverseInertia[0], 0.0);
+    EXPECT_EQ(q.inverseMass[1], p.inverseMass[1]);
+    EXPECT_EQ(q.inverseInertia[1], p.inverseInertia[1]);
+    EXPECT_EQ(q.exposure[1], 0.0);
+    EXPECT_EQ(q.fluidVelocity[1], Vec<D>::Zero().eval());
+    EXPECT_EQ(q.velocity[1], p.velocity[1]);
+    // Grain 0 is near a wall: the rebuild after reading keeps its wall springs (grain 1's go).
+    EXPECT_EQ(back.wallShear(1)[0], sim.wallShear(1)[0]);
+}
+} // namespace
+
+// The bed file's grain record is the saved fields of the table of per-grain fields in its order;
+// this pins that order to the one of format versions 1 and 2, byte by byte, so that a field added
+// to the table or moved in it cannot change the format unnoticed.
+TEST(BedFile, GrainRecordHasTheLayoutOfVersions1And2)
+{
+    checkGrainRecordLayout<2>();
+    checkGrainRecordLayout<3>();
+}
+
 TEST(BedBuilder, RecipeNamesTheKeyThatChangesTheGrains)
 {
     const GrainParameters g;
