@@ -34,7 +34,8 @@ struct GrainField
         followsOwner = 1u << 4,
         // Accumulated during a step: what a ghost gathered is added to its owner's value.
         summed = 1u << 5,
-        // Follows from other fields (Particles::setMass); the bed file recomputes it.
+        // Computed from other fields by Particles::setMass, which is what restores it where it is
+        // not sent (the bed file).
         derived = 1u << 6
     };
     const char* name; // the member's name

@@ -272,6 +272,7 @@ private:
     {
         sim.particles_.forEachField(visit);
         using F = GrainField;
+        // Not ghosted: a ghost's owner computes its wall contacts.
         visit(sim.wallShear_[0], F{"bottomWallSpring", F::saved | F::migrates});
         visit(sim.wallShear_[1], F{"topWallSpring", F::saved | F::migrates});
     }

@@ -77,3 +77,48 @@ TYPED_TEST(ParticlesTest, EngineTableAddsTheWallSprings)
         });
     EXPECT_EQ(engineFields, particleFields + 2);
 }
+
+namespace
+{
+template <class T> T sentinel()
+{
+    if constexpr (std::is_enum_v<T>)
+    {
+        return T{1};
+    }
+    else if constexpr (std::is_arithmetic_v<T>)
+    {
+        return T{7};
+    }
+    else
+    {
+        return T::Constant(7.0);
+    }
+}
+} // namespace
+
+// The fields flagged derived are those setMass computes (from mass and radius), and no other:
+// where they are not sent, setMass restores them.
+TYPED_TEST(ParticlesTest, SetMassWritesTheDerivedFieldsAndNoOther)
+{
+    constexpr int D = TypeParam::value;
+    Particles<D> p;
+    p.add(vec<D>(diameter, radius, diameter), radius, density, Group::sand, 0);
+    p.forEachField(
+        [](auto& values, const GrainField&)
+        { values[0] = sentinel<typename std::decay_t<decltype(values)>::value_type>(); });
+    p.radius[0] = radius;
+    p.setMass(0, grainMass());
+    p.forEachField(
+        [](const auto& values, const GrainField& field)
+        {
+            const std::string name = field.name;
+            if (name == "mass" || name == "radius") // what it is computed from
+            {
+                return;
+            }
+            const bool changed =
+                !(values[0] == sentinel<typename std::decay_t<decltype(values)>::value_type>());
+            EXPECT_EQ(changed, field.has(GrainField::derived)) << name;
+        });
+}
