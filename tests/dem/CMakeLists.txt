@@ -13,6 +13,7 @@ add_executable(demTests
   TestTimeStep.C
   TestSleeping.C
   TestModels.C
+  TestParticles.C
 )
 target_link_libraries(demTests PRIVATE dem GTest::gtest_main)
 target_compile_options(demTests PRIVATE ${ENTRAIN_CXX_WARNINGS})
