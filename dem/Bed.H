@@ -100,8 +100,8 @@ using ProgressFn = std::function<void(const SettleProgress&)>;
 template <int D> class BedBuilder
 {
 public:
-    BedBuilder(const GrainParameters& grains, const BedParameters& bed,
-               const ContactModel& contact, double stiffnessScale);
+    BedBuilder(const GrainParameters& grains, const BedParameters& bed, const ContactModel& contact,
+               double stiffnessScale);
 
     // Runs the paper's procedure; the returned simulation holds the bed at the case's stiffness.
     Simulation<D> create(const ProgressFn& progress = {});

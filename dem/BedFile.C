@@ -157,8 +157,8 @@ public:
         const auto n = get<std::uint32_t>();
         if (n > data_.size() - pos_)
         {
-            throw BedFileError(path_, std::string("corrupted: the ") + what +
-                                          " is longer than the file");
+            throw BedFileError(path_,
+                               std::string("corrupted: the ") + what + " is longer than the file");
         }
         std::string text(data_.data() + pos_, n);
         pos_ += n;
@@ -473,9 +473,9 @@ Simulation<D> readBed(const std::string& path, const ContactModel& contact,
 
 template void writeBed(const std::string&, const Simulation<2>&, const BedFileInfo&);
 template void writeBed(const std::string&, const Simulation<3>&, const BedFileInfo&);
-template Simulation<2> readBed(const std::string&, const ContactModel&,
-                               const EngineSettings<2>&, BedFileInfo*);
-template Simulation<3> readBed(const std::string&, const ContactModel&,
-                               const EngineSettings<3>&, BedFileInfo*);
+template Simulation<2> readBed(const std::string&, const ContactModel&, const EngineSettings<2>&,
+                               BedFileInfo*);
+template Simulation<3> readBed(const std::string&, const ContactModel&, const EngineSettings<3>&,
+                               BedFileInfo*);
 
 } // namespace dem

@@ -2,8 +2,9 @@
 // (position, velocity, spin, force, torque, radius, density, group, id), contact and wall spring
 // history, bonds (their forces and drawn strengths), the box, the time — and how the bed was made
 // (nominal diameter, density, seed, and from version 2 the builder's whole recipe), so that a bed
-// made for another case is recognised. Written to a temporary name and renamed; checked on read (magic, version,
-// dimension, sizes, checksum), with a clear error for a truncated, foreign or corrupted file.
+// made for another case is recognised. Written to a temporary name and renamed; checked on read
+// (magic, version, dimension, sizes, checksum), with a clear error for a truncated, foreign or
+// corrupted file.
 #pragma once
 
 #include "Simulation.H"

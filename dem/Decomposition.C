@@ -243,8 +243,7 @@ std::vector<double> gatherToRoot(const std::vector<double>& local, MPI_Comm comm
 } // namespace
 
 template <int D>
-Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlongZ,
-                                bool balanced)
+Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlongZ, bool balanced)
     : sim_(sim), comm_(comm)
 {
     MPI_Comm_rank(comm_, &rank_);
@@ -266,8 +265,9 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlon
     cell_[1] = rank_ / slabs_[0];
     for (int a = 0; a < 2; ++a)
     {
-        const double l =
-            a == 0 ? sim.box().length[0] : D == 3 ? sim.box().length[spanwiseAxis] : 0.0;
+        const double l = a == 0   ? sim.box().length[0]
+                         : D == 3 ? sim.box().length[spanwiseAxis]
+                                  : 0.0;
         bounds_[a].resize(slabs_[a] + 1);
         for (int k = 0; k <= slabs_[a]; ++k)
         {
@@ -336,8 +336,8 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlon
         {
             const int q = (cell_[0] + dx + slabs_[0]) % slabs_[0] +
                           slabs_[0] * ((cell_[1] + dz + slabs_[1]) % slabs_[1]);
-            if (q != rank_ && std::find(neighbours_.begin(), neighbours_.end(), q) ==
-                                  neighbours_.end())
+            if (q != rank_ &&
+                std::find(neighbours_.begin(), neighbours_.end(), q) == neighbours_.end())
             {
                 neighbours_.push_back(q);
             }
@@ -803,19 +803,6 @@ template <int D> std::size_t Decomposition<D>::globalIntactBonds() const
     return n;
 }
 
-template <int D> double Decomposition<D>::globalCriticalTimeStep() const
-{
-    double dt = sim_.criticalTimeStep();
-    MPI_Allreduce(MPI_IN_PLACE, &dt, 1, MPI_DOUBLE, MPI_MIN, comm_);
-    return dt;
-}
-
-template <int D> double Decomposition<D>::globalMax(double local) const
-{
-    MPI_Allreduce(MPI_IN_PLACE, &local, 1, MPI_DOUBLE, MPI_MAX, comm_);
-    return local;
-}
-
 template <int D> Particles<D> Decomposition<D>::gatherGrains() const
 {
     return gatherSimulation().particles();
@@ -868,7 +855,8 @@ template <int D> std::vector<ContactRecord<D>> Decomposition<D>::gatherContacts(
     return out;
 }
 
-template <int D> std::vector<double> Decomposition<D>::gather(const std::vector<double>& local) const
+template <int D>
+std::vector<double> Decomposition<D>::gather(const std::vector<double>& local) const
 {
     return gatherToRoot(local, comm_);
 }

@@ -1,10 +1,11 @@
 // Domain decomposition of the DEM over MPI ranks in slabs along x, and in 3D optionally also along
 // z (a grid of slabsAlongZ rows of ranks / slabsAlongZ slabs; docs/parallel.md): each rank owns the
 // grains whose x (and z) lie in its part and holds ghost copies of the grains within one
-// neighbour cutoff of its part from the neighbouring ranks (up to 8 of them on a grid). A pair (contact or bond) is computed
-// once, by the rank that owns the grain of the lower id; the force on the ghost is sent back to
-// its owner. Grains that leave the slab move to the neighbour with their wall springs, the
-// springs of the pairs they compute and their bonds. Built only with ENTRAIN_WITH_MPI.
+// neighbour cutoff of its part from the neighbouring ranks (up to 8 of them on a grid). A pair
+// (contact or bond) is computed once, by the rank that owns the grain of the lower id; the force on
+// the ghost is sent back to its owner. Grains that leave the slab move to the neighbour with their
+// wall springs, the springs of the pairs they compute and their bonds. Built only with
+// ENTRAIN_WITH_MPI.
 //
 // Usage: build the same whole system on every rank, set the time step, then
 //   dem::Decomposition<D> parts(sim, MPI_COMM_WORLD); // keeps this rank's grains
@@ -73,12 +74,10 @@ public:
     std::size_t ghosts() const { return sim_.ghosts(); }
     const Traffic& traffic() const { return traffic_; }
 
-    // Sums and minima over all ranks (collective).
+    // Sums over all ranks (collective).
     std::size_t globalGrains() const;
     std::size_t globalBondsBroken() const;
     std::size_t globalIntactBonds() const;
-    double globalCriticalTimeStep() const;
-    double globalMax(double local) const;
 
     // Collective; the result is on rank 0 (empty elsewhere). Grains sorted by id with positions
     // wrapped into the box; bonds sorted by (idI, idJ); springs with idA < idB, sorted.
@@ -103,10 +102,10 @@ private:
     Simulation<D>& sim_;
     MPI_Comm comm_;
     int rank_ = 0, size_ = 1;
-    int slabs_[2] = {1, 1};       // parts along x and along z
-    int cell_[2] = {0, 0};        // this rank's place among them
+    int slabs_[2] = {1, 1};                                    // parts along x and along z
+    int cell_[2] = {0, 0};                                     // this rank's place among them
     std::vector<double> bounds_[2] = {{0.0, 0.0}, {0.0, 0.0}}; // [m] slab borders along x, z
-    double cutoff_ = 0.0;         // [m]
+    double cutoff_ = 0.0;                                      // [m]
     std::vector<int> neighbours_; // the ranks of the slabs on either side, once each
     // Per neighbour: the owned grains sent to it as ghosts, and where its ghosts sit here.
     std::vector<std::vector<int>> sendList_;

@@ -143,7 +143,7 @@ private:
     double appliedUStar_ = -1.0;
     long mapOfSleepingBed_ = -1; // sleepTransitions() of a map made with every grain asleep
     bool keptDrags_ = false;     // the last step visited the awake grains only (totalForce)
-    long stillMapOf_ = -1;    // sleepTransitions() when the sleeping grains' map was made
+    long stillMapOf_ = -1;       // sleepTransitions() when the sleeping grains' map was made
     std::vector<std::uint8_t> still_;
     std::vector<int> moving_;
     std::vector<double> before_; // the exposure before an update

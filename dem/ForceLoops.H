@@ -134,7 +134,9 @@ void Simulation<D>::wallContact(const Law& law, int i, int wall, const VecD& vel
     torque = -ri * Space<D>::cross(nrm, ft);
 }
 
-template <int D> template <class Law> void Simulation<D>::wallForces(const Law& law, double historyDt)
+template <int D>
+template <class Law>
+void Simulation<D>::wallForces(const Law& law, double historyDt)
 {
     auto& p = particles_;
     const int walls = box_.topWall ? 2 : 1;
@@ -164,7 +166,9 @@ template <int D> template <class Law> void Simulation<D>::wallForces(const Law& 
     }
 }
 
-template <int D> template <class Law> void Simulation<D>::bondForces(const Law& law, double historyDt)
+template <int D>
+template <class Law>
+void Simulation<D>::bondForces(const Law& law, double historyDt)
 {
     auto& p = particles_;
     const bool anyAsleep = !sleepers_.empty();

@@ -320,8 +320,8 @@ template <int D> double Simulation<D>::criticalTimeStep() const
         bondShear = std::max(bondShear, bondModel_.shearStiffness(ri, rj) * bond::area(b.radius));
         bondBending = std::max(bondBending, kb * bond::secondMoment(b.radius) / (r * r));
     }
-    const double normal = limit(2.0 * (normalStiffness() + bondNormal) / lightest,
-                                contact_.normalDampingRatio());
+    const double normal =
+        limit(2.0 * (normalStiffness() + bondNormal) / lightest, contact_.normalDampingRatio());
     const double tangential = limit(7.0 * (tangentialStiffness() + bondShear) / lightest,
                                     contact_.tangentialDampingRatio());
     const double bending = limit(5.0 * bondBending / lightest, 0.0);
@@ -348,7 +348,8 @@ template <int D> void Simulation<D>::checkTimeStep() const
     {
         std::ostringstream msg;
         msg << "time step " << dt_ << " s is above the stable limit " << limit
-            << " s of these contacts (kn = " << normalStiffness() << " N/m, ks = " << tangentialStiffness()
+            << " s of these contacts (kn = " << normalStiffness()
+            << " N/m, ks = " << tangentialStiffness()
             << " N/m on the lightest grain); use deltaT <= " << limit
             << " s or a smaller timeStepFactor";
         throw InputError("deltaT", msg.str());
@@ -497,7 +498,8 @@ template <int D> void Simulation<D>::computeForces(bool advanceHistory)
             p.force[i] = restForce_[i];
             p.torque[i] = restTorque_[i];
         }
-        contact_.visit([&](const auto& law) { pairForces<std::decay_t<decltype(law)>, true>(law, historyDt); });
+        contact_.visit([&](const auto& law)
+                       { pairForces<std::decay_t<decltype(law)>, true>(law, historyDt); });
     }
     else
     {
@@ -506,7 +508,8 @@ template <int D> void Simulation<D>::computeForces(bool advanceHistory)
             p.force[i] = i < owned ? VecD(p.mass[i] * g) : VecD(VecD::Zero()); // ghosts: pairs
             p.torque[i] = Space<D>::zeroSpin();
         }
-        contact_.visit([&](const auto& law) { pairForces<std::decay_t<decltype(law)>, false>(law, historyDt); });
+        contact_.visit([&](const auto& law)
+                       { pairForces<std::decay_t<decltype(law)>, false>(law, historyDt); });
     }
     contact_.visit([&](const auto& law) { wallForces(law, historyDt); });
     bondModel_.visit([&](const auto& law) { bondForces(law, historyDt); });
@@ -614,8 +617,9 @@ template <int D> Energy Simulation<D>::energy() const
         {
             if (overlaps[wall] > 0.0)
             {
-                e.elastic += contact_.visit([&](const auto& law)
-                                            { return law.elasticEnergy(overlaps[wall], wallShear_[wall][i]); });
+                e.elastic += contact_.visit(
+                    [&](const auto& law)
+                    { return law.elasticEnergy(overlaps[wall], wallShear_[wall][i]); });
             }
         }
     }

@@ -311,13 +311,13 @@ private:
     std::vector<std::uint8_t> asleep_;
     std::vector<std::uint8_t> wakeRequest_; // set by a fast touching grain or a broken bond
     std::vector<std::uint8_t> changing_;    // grains falling asleep or waking in this transition
-    std::vector<int> quiet_;                // consecutive quiet checks; -1: asleep, no reference yet
-    std::vector<VecD> checkForce_;          // [N] net force at the last check
-    std::vector<VecD> restForce_;           // [N] asleep: gravity + walls + sleeping partners
-    std::vector<SpinD> restTorque_;         // [N m]
-    std::vector<VecD> sleepForce_;          // [N] asleep: the net force it sleeps with
-    std::vector<SpinD> sleepTorque_;        // [N m]
-    std::vector<int> awake_;                // owned grains that are integrated
+    std::vector<int> quiet_;         // consecutive quiet checks; -1: asleep, no reference yet
+    std::vector<VecD> checkForce_;   // [N] net force at the last check
+    std::vector<VecD> restForce_;    // [N] asleep: gravity + walls + sleeping partners
+    std::vector<SpinD> restTorque_;  // [N m]
+    std::vector<VecD> sleepForce_;   // [N] asleep: the net force it sleeps with
+    std::vector<SpinD> sleepTorque_; // [N m]
+    std::vector<int> awake_;         // owned grains that are integrated
     std::vector<int> sleepers_;
     std::vector<int> borderSleepers_; // sleeping, with an awake grain in the list or a bond
     std::vector<int> wakeList_;       // sleeping grains with a wake request

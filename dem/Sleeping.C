@@ -109,7 +109,7 @@ template <int D> void Simulation<D>::addRestLoads(bool add)
             }
             const double distance = std::sqrt(d2);
             const VecD nrm = d / distance; // from j to i
-            VecD spring = list.shear[k]; // a copy: the rest load leaves the history as it is
+            VecD spring = list.shear[k];   // a copy: the rest load leaves the history as it is
             VecD ft;
             // The contact law at rest: no approach, no slip, no history increment.
             const double fn = contact_.visit(
@@ -192,8 +192,8 @@ template <int D> void Simulation<D>::fallAsleep()
             contact_.visit(
                 [&](const auto& law)
                 {
-                    wallContact(law, i, wall, VecD(VecD::Zero()), Space<D>::zeroSpin(), spring,
-                                0.0, force, torque);
+                    wallContact(law, i, wall, VecD(VecD::Zero()), Space<D>::zeroSpin(), spring, 0.0,
+                                force, torque);
                 });
             restForce_[i] += force;
             restTorque_[i] += torque;

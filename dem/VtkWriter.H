@@ -3,7 +3,8 @@
 //   grains: points at the centres, with radius, velocity, angularVelocity, group (0 sand,
 //           1 crust), exposed (visible share), entrained (0/1), id, rank (the MPI rank that
 //           owns the grain)
-//   bonds:  one line per intact bond, with force (on the first grain) [N], sigmaRatio = sigma/sigma_c,
+//   bonds:  one line per intact bond, with force (on the first grain) [N], sigmaRatio =
+//   sigma/sigma_c,
 //           tauRatio = tau/tau_c; broken bonds leave the series at the step they break
 #pragma once
 

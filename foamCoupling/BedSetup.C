@@ -218,8 +218,8 @@ template dem::Simulation<3> loadSandBed<3>(const std::string&, const CaseSetting
 template dem::BedSummary installCaseCrust<2>(dem::Simulation<2>&, const CaseSettings&);
 template dem::BedSummary installCaseCrust<3>(dem::Simulation<3>&, const CaseSettings&);
 template <int D>
-void writeBedGeometry(const std::string& path, const dem::BedSummary& summary, const CaseSettings& s,
-                      const dem::Simulation<D>& sim)
+void writeBedGeometry(const std::string& path, const dem::BedSummary& summary,
+                      const CaseSettings& s, const dem::Simulation<D>& sim)
 {
     const double d = s.particles.diameter;
     std::ostringstream os;

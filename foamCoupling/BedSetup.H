@@ -61,8 +61,8 @@ void writeBedSummary(const std::string& path, const dem::BedSummary& summary, co
 // blockMeshDict and its bed wall's nutkAtmRoughWallFunction (0/nut) read; in the coupled modes
 // also channelTop, coupling/channelHeight diameters above the zero plane: the wind's top.
 template <int D>
-void writeBedGeometry(const std::string& path, const dem::BedSummary& summary, const CaseSettings& s,
-                      const dem::Simulation<D>& sim);
+void writeBedGeometry(const std::string& path, const dem::BedSummary& summary,
+                      const CaseSettings& s, const dem::Simulation<D>& sim);
 
 // The creationTime of an earlier bedSummary.json written by writeBedSummary; NaN if there is none.
 double previousCreationTime(const std::string& path);

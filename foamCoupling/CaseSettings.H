@@ -47,13 +47,13 @@ struct FluidSettings
 
 struct WindSettings
 {
-    double uStar = 0.1;            // [m/s] friction velocity u*
-    double kappa = 0.4;            // [-] von Karman constant
-    double roughness = 1.0 / 30.0; // [d] z0 = d/30
-    double zeroPlaneDepth = 0.5;   // [d] p: y0 = surface height - p d (dem::summarise)
+    double uStar = 0.1;              // [m/s] friction velocity u*
+    double kappa = 0.4;              // [-] von Karman constant
+    double roughness = 1.0 / 30.0;   // [d] z0 = d/30
+    double zeroPlaneDepth = 0.5;     // [d] p: y0 = surface height - p d (dem::summarise)
     dem::DragModel dragModel;        // wind/dragModel (schillerNaumann: paper eq. 3-4)
     dem::TurbulenceModel turbulence; // wind/turbulence (none: the mean wind)
-    int exposureInterval = 10; // [DEM steps] between recomputations of the exposed grains
+    int exposureInterval = 10;       // [DEM steps] between recomputations of the exposed grains
 };
 
 // How the wind reaches the grains (DESIGN §5).
@@ -68,8 +68,8 @@ enum class CouplingMode
 struct CouplingSettings
 {
     CouplingMode mode = CouplingMode::prescribed;
-    int interval = 0;          // [DEM steps] per fluid step; 0: from the two time steps
-    double spinUpTime = 0.0;   // [s] the flow alone, grains held, before they are released
+    int interval = 0;        // [DEM steps] per fluid step; 0: from the two time steps
+    double spinUpTime = 0.0; // [s] the flow alone, grains held, before they are released
     // initialFlow: the flow's start. logLaw: the log law of a rough wall; fields: the start
     // time's fields; spinUp: the flow an earlier run spun up (constant/spinUp/), scaled to u*.
     enum class InitialFlow

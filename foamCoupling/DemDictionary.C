@@ -31,8 +31,8 @@ using Keys = std::vector<std::string>;
 const Keys particlesKeys{"diameter", "diameterSpread", "density"};
 // The keys of the models' own dictionaries are theirs (dem/models/): these are the rest.
 const Keys contactKeys{"model"};
-const Keys crustKeys{"thickness", "strength",       "bondGap", "bondToSand",
-                     "freeGrainsOnly", "seed", "bondModel"};
+const Keys crustKeys{"thickness",      "strength", "bondGap",  "bondToSand",
+                     "freeGrainsOnly", "seed",     "bondModel"};
 const Keys bedKeys{"grains",
                    "length",
                    "height",
@@ -47,11 +47,11 @@ const Keys bedKeys{"grains",
                    "quench",
                    "seed"};
 const Keys fluidKeys{"density", "kinematicViscosity"};
-const Keys windKeys{"uStar",          "kappa",     "roughness",        "zeroPlaneDepth",
-                    "dragModel",      "turbulence", "exposureInterval"};
-const Keys couplingKeys{"mode",          "interval",     "spinUpTime",
-                        "initialFlow",   "channelHeight", "maxCourant"};
-const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin",       "sleeping",
+const Keys windKeys{"uStar",     "kappa",      "roughness",       "zeroPlaneDepth",
+                    "dragModel", "turbulence", "exposureInterval"};
+const Keys couplingKeys{"mode",        "interval",      "spinUpTime",
+                        "initialFlow", "channelHeight", "maxCourant"};
+const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin",        "sleeping",
                         "sleepingCoeffs", "slabsAlongZ",    "balanceSlabs"};
 const Keys sleepingKeys{"speed", "forceTolerance", "checkInterval", "quietChecks"};
 const Keys topKeys{"dimension", "particles", "contact",  "crust",   "bed",
@@ -488,8 +488,10 @@ typename Table::Variant readModel(const Section& parent, const std::string& key,
     const std::string coeffsName = name + "Coeffs";
     const Foam::dictionary* sub = dict.findDict(Foam::word(coeffsName), Foam::keyType::LITERAL);
     ownKeys.push_back(coeffsName);
-    const Section where(sub ? *sub : dict, {}, {},
-                        sub ? parent.qualified(coeffsName) : parent.path(), false);
+    // <name>Coeffs holds the model's keys and nothing else (checked at once, with the allowed
+    // list); in the flat layout the caller checks the dictionary with ownKeys.
+    const Section where(sub ? *sub : dict, Table::keysOf(name), {},
+                        sub ? parent.qualified(coeffsName) : parent.path(), sub != nullptr);
     FoamCoefficients coeffs(where, sub ? Keys{} : ownKeys, sub ? &parent : nullptr);
     typename Table::Variant model;
     where.check([&] { model = Table::read(parent.qualified(key), name, coeffs); });
@@ -504,10 +506,10 @@ typename Table::Variant readModel(const Section& parent, const std::string& key,
         if (dict.found(Foam::word(k), Foam::keyType::LITERAL))
         {
             FatalIOErrorInFunction(dict)
-                << "Entry " << parent.qualified(k).c_str() << " in file "
-                << fileOf(dict).c_str() << " is also given as " << where.qualified(k).c_str()
-                << ": keep one (the model's coefficients belong in " << coeffsName.c_str()
-                << ")" << Foam::exit(Foam::FatalIOError);
+                << "Entry " << parent.qualified(k).c_str() << " in file " << fileOf(dict).c_str()
+                << " is also given as " << where.qualified(k).c_str()
+                << ": keep one (the model's coefficients belong in " << coeffsName.c_str() << ")"
+                << Foam::exit(Foam::FatalIOError);
         }
     }
     return model;
@@ -572,11 +574,14 @@ dem::ContactModel readContactModel(const Foam::dictionary& contact)
     if (const auto* law = std::get_if<dem::LinearSpringDashpot>(&model.variant()))
     {
         // libdem accepts ks = 0 (no tangential spring); in a case file it is a mistake.
-        const std::string prefix =
-            contact.found("linearSpringDashpotCoeffs") ? "contact/linearSpringDashpotCoeffs"
-                                                      : "contact";
-        s.check([&] { dem::requirePositive(prefix + "/tangentialStiffness",
-                                           law->coeffs().tangentialStiffness); });
+        const std::string prefix = contact.found("linearSpringDashpotCoeffs")
+                                       ? "contact/linearSpringDashpotCoeffs"
+                                       : "contact";
+        s.check(
+            [&] {
+                dem::requirePositive(prefix + "/tangentialStiffness",
+                                     law->coeffs().tangentialStiffness);
+            });
     }
     return model;
 }
@@ -649,8 +654,8 @@ WindSettings readWindSettings(const Foam::dictionary& wind)
     WindSettings w;
     w.dragModel = readModel<dem::DragModels>(s, "dragModel", keys);
     // optional: none, the mean wind, when the key is absent
-    w.turbulence = readModel<dem::TurbulenceModels>(s, "turbulence", keys,
-                                                    dem::NoTurbulence::typeName);
+    w.turbulence =
+        readModel<dem::TurbulenceModels>(s, "turbulence", keys, dem::NoTurbulence::typeName);
     s.checkKeys(keys);
     w.uStar = s.number("uStar");
     w.kappa = s.number("kappa");
@@ -704,9 +709,8 @@ NumericsSettings readNumericsSettings(const Foam::dictionary& numerics)
     n.timeStepFactor = s.number("timeStepFactor");
     n.skin = s.number("skin");
     // Optional: a parallel run's parts along z (3D; docs/parallel.md).
-    n.slabsAlongZ = numerics.found("slabsAlongZ")
-                        ? static_cast<int>(s.integer("slabsAlongZ", 1, 1 << 20))
-                        : 1;
+    n.slabsAlongZ =
+        numerics.found("slabsAlongZ") ? static_cast<int>(s.integer("slabsAlongZ", 1, 1 << 20)) : 1;
     n.balanceSlabs = numerics.found("balanceSlabs") && s.flag("balanceSlabs");
     n.sleeping.enabled = s.flag("sleeping");
     // The coefficients are needed when sleeping is on, and checked whenever they are given.

@@ -1,9 +1,9 @@
 // Reading constant/demProperties (an OpenFOAM dictionary) into CaseSettings, strictly: every key
-// is required unless docs/caseDictionary.md says it is optional, a key that a sub-dictionary does not know is an error that lists the known ones, a
-// model or mode name must be one of the valid names, every value must have the right type and be
-// finite, and libdem's validate() checks the ranges. Each of these stops with a FatalIOError
-// naming the file, the key as `sub-dictionary/key` and what is allowed (DESIGN §8), never with a
-// crash.
+// is required unless docs/caseDictionary.md says it is optional, a key that a sub-dictionary does
+// not know is an error that lists the known ones, a model or mode name must be one of the valid
+// names, every value must have the right type and be finite, and libdem's validate() checks the
+// ranges. Each of these stops with a FatalIOError naming the file, the key as `sub-dictionary/key`
+// and what is allowed (DESIGN §8), never with a crash.
 //
 // The keys, their units and meanings are those of cases/sandBed/constant/demProperties and of the
 // Usage tables in CaseSettings.H and libdem's headers; docs/caseDictionary.md lists the checks.

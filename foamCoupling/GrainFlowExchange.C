@@ -44,14 +44,13 @@ template <int D> Foam::point GrainFlowExchange<D>::meshPoint(const dem::Vec<D>& 
     const Foam::boundBox& bounds = flow_.mesh().bounds();
     // Inside the channel by a hair, so that a centre on (or beyond) a face finds its cell.
     const double margin = 1e-9 * flow_.height();
-    const double y = std::min(std::max(w[dem::verticalAxis], flow_.bottom() + margin),
-                              flow_.top() - margin);
+    const double y =
+        std::min(std::max(w[dem::verticalAxis], flow_.bottom() + margin), flow_.top() - margin);
     const double z = D == 3 ? bounds.min().z() + w[dem::spanwiseAxis] : midDepth_;
     return Foam::point(bounds.min().x() + w[0], y, z);
 }
 
-template <int D>
-Foam::label GrainFlowExchange<D>::locate(std::size_t grain, const Foam::point& x)
+template <int D> Foam::label GrainFlowExchange<D>::locate(std::size_t grain, const Foam::point& x)
 {
     const Foam::fvMesh& mesh = flow_.mesh();
     Foam::label& cell = cell_[grain];
@@ -78,8 +77,7 @@ Foam::label GrainFlowExchange<D>::locate(std::size_t grain, const Foam::point& x
     return cell;
 }
 
-template <int D>
-void GrainFlowExchange<D>::locateAll(const dem::Particles<D>& p, std::size_t owned)
+template <int D> void GrainFlowExchange<D>::locateAll(const dem::Particles<D>& p, std::size_t owned)
 {
     cell_.resize(owned, -1);
     for (std::size_t i = 0; i < owned; ++i)
@@ -88,8 +86,7 @@ void GrainFlowExchange<D>::locateAll(const dem::Particles<D>& p, std::size_t own
     }
 }
 
-template <int D>
-void GrainFlowExchange<D>::interpolate(dem::Particles<D>& p, std::size_t owned)
+template <int D> void GrainFlowExchange<D>::interpolate(dem::Particles<D>& p, std::size_t owned)
 {
     locateAll(p, owned);
     const Foam::volVectorField& U = flow_.U();

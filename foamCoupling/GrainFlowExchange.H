@@ -4,9 +4,9 @@
 // cell per grain, checked first, then its neighbours, then an octree search of the mesh; the
 // periodic directions are wrapped into the mesh and a centre outside the channel is moved onto
 // its nearest face, below the bed wall onto the bed). In the cells on the bed wall the velocity
-// follows the rough-wall log law through the cell centre, U_c ln((y-y0+z0)/z0) / ln((y_c-y0+z0)/z0),
-// the profile the wall function (nutkAtmRoughWallFunction) assumes inside that cell, zero at the
-// wall and below it; elsewhere it is OpenFOAM's cell-point interpolation.
+// follows the rough-wall log law through the cell centre, U_c ln((y-y0+z0)/z0) /
+// ln((y_c-y0+z0)/z0), the profile the wall function (nutkAtmRoughWallFunction) assumes inside that
+// cell, zero at the wall and below it; elsewhere it is OpenFOAM's cell-point interpolation.
 //
 // Two-way coupling: the drag impulses the grains received during a fluid step's DEM sub-steps
 // are taken out of the cells that hold the grains, as the explicit source
@@ -28,8 +28,8 @@ namespace entrain
 
 struct MomentumBalance
 {
-    double grains = 0.0; // [N s] streamwise drag impulse the grains received
-    double fluid = 0.0;  // [N s] streamwise momentum the source gives the fluid over dt_f
+    double grains = 0.0;    // [N s] streamwise drag impulse the grains received
+    double fluid = 0.0;     // [N s] streamwise momentum the source gives the fluid over dt_f
     double magnitude = 0.0; // [N s] sum of |J_i| (the scale of the round-off)
     // |grains + fluid| relative to the impulses' magnitude
     double relativeError() const

@@ -81,7 +81,10 @@ WindFlow::WindFlow(Foam::Time& runTime)
 
 WindFlow::~WindFlow() = default;
 
-void WindFlow::setBodyForce(double f) { bodyForce_ = f; }
+void WindFlow::setBodyForce(double f)
+{
+    bodyForce_ = f;
+}
 
 void WindFlow::setLogLaw(double uStar, double kappa, double z0)
 {
@@ -130,8 +133,7 @@ void WindFlow::solve()
     const dimensionedVector bodyForce("bodyForce", dimAcceleration, vector(bodyForce_, 0, 0));
     while (pimple_.loop())
     {
-        tmp<fvVectorMatrix> tUEqn(fvm::ddt(U_) + fvm::div(phi_, U_) +
-                                      turbulence_->divDevReff(U_) ==
+        tmp<fvVectorMatrix> tUEqn(fvm::ddt(U_) + fvm::div(phi_, U_) + turbulence_->divDevReff(U_) ==
                                   fvOptions_(U_) + bodyForce + source_);
         fvVectorMatrix& UEqn = tUEqn.ref();
         UEqn.relax();
@@ -229,8 +231,7 @@ struct KeptField
 };
 constexpr KeptField keptScalars[] = {{"p", 2}, {"k", 2}, {"epsilon", 3}, {"omega", 1}, {"nut", 1}};
 
-template <class Field>
-void saveCopy(const Field& field, const Foam::word& folder)
+template <class Field> void saveCopy(const Field& field, const Foam::word& folder)
 {
     // Under constant/: an object in any other folder but system/ is written to the current time.
     const Foam::Time& time = field.db().time();
@@ -246,7 +247,7 @@ template <class Field> void loadInto(Field& field, const Foam::word& folder, dou
     const Field stored(Foam::IOobject(field.name(), time.constant(), folder, field.db(),
                                       Foam::IOobject::MUST_READ, Foam::IOobject::NO_WRITE, false),
                        field.mesh());
-    field == stored * factor;
+    field == stored* factor;
 }
 } // namespace
 

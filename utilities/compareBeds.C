@@ -28,9 +28,8 @@ template <int D> int compare(const std::string& pathA, const std::string& pathB)
     if (pa.size() != pb.size() || a.steps() != b.steps() ||
         (a.box().length - b.box().length).norm() > 1e-12 * a.box().length.norm())
     {
-        std::cerr << "compareBeds: the states differ in grains (" << pa.size() << ", "
-                  << pb.size() << "), steps (" << a.steps() << ", " << b.steps()
-                  << ") or box\n";
+        std::cerr << "compareBeds: the states differ in grains (" << pa.size() << ", " << pb.size()
+                  << "), steps (" << a.steps() << ", " << b.steps() << ") or box\n";
         return 1;
     }
     std::unordered_map<std::int64_t, std::size_t> index;
@@ -73,8 +72,8 @@ template <int D> int compare(const std::string& pathA, const std::string& pathB)
     }
     std::cout.precision(3);
     std::cout << "grains=" << pa.size() << " time=" << a.time() << " steps=" << a.steps()
-              << " position=" << position / diameter << " velocity=" << velocity
-              << " spin=" << spin << " bondsA=" << a.intactBonds() << " bondsB=" << b.intactBonds()
+              << " position=" << position / diameter << " velocity=" << velocity << " spin=" << spin
+              << " bondsA=" << a.intactBonds() << " bondsB=" << b.intactBonds()
               << " brokenA=" << a.bondsBroken() << " brokenB=" << b.bondsBroken() << "\n";
     return 0;
 }

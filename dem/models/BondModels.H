@@ -15,7 +15,7 @@ class BondModel
 {
 public:
     BondModel(const BondParameters& b = {}) : law_(ParallelBond(b)) {} // NOLINT
-    BondModel(BondModels::Variant law) : law_(std::move(law)) {}      // NOLINT
+    BondModel(BondModels::Variant law) : law_(std::move(law)) {}       // NOLINT
 
     const char* name() const { return modelName(law_); }
     template <class F> decltype(auto) visit(F&& f) const { return std::visit(f, law_); }

@@ -17,7 +17,7 @@ class ContactModel
 {
 public:
     ContactModel(const ContactParameters& c = {}) : law_(LinearSpringDashpot(c)) {} // NOLINT
-    ContactModel(ContactModels::Variant law) : law_(std::move(law)) {}             // NOLINT
+    ContactModel(ContactModels::Variant law) : law_(std::move(law)) {}              // NOLINT
 
     const char* name() const { return modelName(law_); }
     const ContactModels::Variant& variant() const { return law_; }
@@ -32,7 +32,10 @@ public:
         return visit([](const auto& law) { return law.coefficientList(); });
     }
     // [N/m] the scaled stiffnesses and the damping ratios of the stable time step
-    double normalStiffness() const { return visit([](const auto& l) { return l.normalStiffness(); }); }
+    double normalStiffness() const
+    {
+        return visit([](const auto& l) { return l.normalStiffness(); });
+    }
     double tangentialStiffness() const
     {
         return visit([](const auto& l) { return l.tangentialStiffness(); });

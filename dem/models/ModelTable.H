@@ -7,6 +7,7 @@
 // A model class provides
 //   static constexpr const char* typeName;            its dictionary name
 //   static Model read(const Coefficients& coeffs);     built from its <typeName>Coeffs
+//   static std::vector<std::string> keys();            the keys it reads there
 // and whatever its loop needs. Adding a model = its file pair plus one entry in the table.
 #pragma once
 
@@ -42,8 +43,7 @@ public:
 
     // The model called name, read from its coefficients. key names the selecting entry in
     // messages ("contact/model"): an unknown name throws InputError listing the valid names.
-    static Variant read(const std::string& key, const std::string& name,
-                        const Coefficients& coeffs)
+    static Variant read(const std::string& key, const std::string& name, const Coefficients& coeffs)
     {
         Variant model;
         const bool found = ((name == Models::typeName
@@ -55,6 +55,14 @@ public:
             throw InputError(key, "unknown model '" + name + "'; valid models: " + list());
         }
         return model;
+    }
+
+    // The keys of the model called name's coefficients (empty for an unknown name).
+    static std::vector<std::string> keysOf(const std::string& name)
+    {
+        std::vector<std::string> keys;
+        ((name == Models::typeName ? (void)(keys = Models::keys()) : (void)0), ...);
+        return keys;
     }
 
     // "a b c": the valid names for a message.

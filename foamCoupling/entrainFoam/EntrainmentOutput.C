@@ -85,7 +85,8 @@ void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEven
     std::ostringstream s;
     s << "{\n"
       << "  \"uStar\": " << jsonNumber(f.uStar) << ",\n"
-      << "  \"responseTime\": " << (events.empty() ? "null" : jsonNumber(events.front().time)) << ",\n"
+      << "  \"responseTime\": " << (events.empty() ? "null" : jsonNumber(events.front().time))
+      << ",\n"
       << "  \"entrained\": " << events.size() << ",\n"
       << "  \"entrainedCrust\": " << crust << ",\n"
       << "  \"meanSpeed\": " << jsonNumber(events.empty() ? nan : speed / n) << ",\n"

@@ -28,14 +28,14 @@ struct RunFigures
     bool stoppedEarly = false; // -stopAfter reached before endTime
     // The coupled modes (written when coupling is not "prescribed"):
     std::string coupling = "prescribed";
-    int couplingInterval = 0;        // DEM steps per fluid step
-    double fluidTimeStep = 0.0;      // [s]
-    double spinUpTime = 0.0;         // [s] of flow alone before the release
-    double bedShearRatio = 0.0;      // bed shear stress / (rho u*^2) at the release
-    double momentumImbalance = 0.0;  // largest |J_grains + J_fluid| / sum |J_i| of a step
-    double wallTimeDem = 0.0;        // [s]
-    double wallTimeFluid = 0.0;      // [s]
-    double wallTimeExchange = 0.0;   // [s]
+    int couplingInterval = 0;       // DEM steps per fluid step
+    double fluidTimeStep = 0.0;     // [s]
+    double spinUpTime = 0.0;        // [s] of flow alone before the release
+    double bedShearRatio = 0.0;     // bed shear stress / (rho u*^2) at the release
+    double momentumImbalance = 0.0; // largest |J_grains + J_fluid| / sum |J_i| of a step
+    double wallTimeDem = 0.0;       // [s]
+    double wallTimeFluid = 0.0;     // [s]
+    double wallTimeExchange = 0.0;  // [s]
 };
 
 template <int D>

@@ -60,7 +60,10 @@ public:
     Ranks(const Ranks&) = delete;
     Ranks& operator=(const Ranks&) = delete;
 
-    bool parallel() const { return static_cast<bool>(parts_); }
+    bool parallel() const
+    {
+        return static_cast<bool>(parts_);
+    }
 
     // crust/freeGrainsOnly needs every bond of a grain on the grain's rank, which a decomposition
     // does not give (a bond lives on the rank of its lower-id grain): refused on N ranks.
@@ -74,8 +77,14 @@ public:
                                   "one rank, or switch it off (docs/entrainment.md)");
         }
     }
-    bool master() const { return Foam::Pstream::master(); }
-    int count() const { return Foam::Pstream::nProcs(); }
+    bool master() const
+    {
+        return Foam::Pstream::master();
+    }
+    int count() const
+    {
+        return Foam::Pstream::nProcs();
+    }
 
     std::size_t sum(std::size_t local) const
     {
@@ -98,7 +107,10 @@ public:
         Foam::reduce(local, Foam::orOp<bool>());
         return local;
     }
-    std::size_t bondsBroken() const { return sum(sim_.bondsBroken()); }
+    std::size_t bondsBroken() const
+    {
+        return sum(sim_.bondsBroken());
+    }
 
     // The whole system, for writing files: in a parallel run gathered on the master (elsewhere
     // empty, and nothing may be written there); in a serial run sim itself. Collective.
@@ -115,7 +127,8 @@ public:
     }
 
     // The events of all ranks on the master, by time and then grain id (the serial order).
-    std::vector<dem::TakeoffEvent<D>> allEvents(const std::vector<dem::TakeoffEvent<D>>& local) const
+    std::vector<dem::TakeoffEvent<D>>
+    allEvents(const std::vector<dem::TakeoffEvent<D>>& local) const
     {
         std::vector<dem::TakeoffEvent<D>> all;
 #ifdef ENTRAIN_WITH_MPI
@@ -184,12 +197,18 @@ public:
         if (parts_)
         {
             const dem::Traffic& t = parts_->traffic();
-            const std::vector<double> mine{double(Foam::Pstream::myProcNo()), parts_->slabBegin(),
-                                           parts_->slabEnd(), parts_->zBegin(), parts_->zEnd(),
+            const std::vector<double> mine{double(Foam::Pstream::myProcNo()),
+                                           parts_->slabBegin(),
+                                           parts_->slabEnd(),
+                                           parts_->zBegin(),
+                                           parts_->zEnd(),
                                            double(sim_.ownedGrains()),
-                                           double(parts_->ghosts()), t.waitSeconds,
-                                           t.redistributeSeconds, double(t.migrated),
-                                           double(t.bytes), wallTime};
+                                           double(parts_->ghosts()),
+                                           t.waitSeconds,
+                                           t.redistributeSeconds,
+                                           double(t.migrated),
+                                           double(t.bytes),
+                                           wallTime};
             const std::vector<double> all = parts_->gather(mine);
             for (std::size_t k = 0; k + mine.size() <= all.size(); k += mine.size())
             {

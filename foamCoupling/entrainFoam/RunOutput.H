@@ -105,7 +105,8 @@ public:
         const std::vector<dem::TakeoffEvent<D>> events = ranks.allEvents(monitor.events());
         if (ranks.master())
         {
-            dem::writeGrainsVtp(vtkFolder_ + "/particles_" + k + ".vtp", whole, owners(whole, ranks));
+            dem::writeGrainsVtp(vtkFolder_ + "/particles_" + k + ".vtp", whole,
+                                owners(whole, ranks));
             dem::writeBondsVtp(vtkFolder_ + "/bonds_" + k + ".vtp", whole);
             grains_.add(sim.time() + offset_, "particles_" + k + ".vtp");
             bonds_.add(sim.time() + offset_, "bonds_" + k + ".vtp");

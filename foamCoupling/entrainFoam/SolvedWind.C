@@ -106,9 +106,8 @@ void runFluidOnly(const CaseSettings& s, Foam::Time& runTime)
                               "grains from a spun-up flow), got spinUp");
     }
     Info << "Flow alone: channel " << format(flow.bottom()).c_str() << " to "
-         << format(flow.top()).c_str() << " m, body force "
-         << format(flow.bodyForce()).c_str() << " m/s^2 (u* = " << s.wind.uStar << " m/s)"
-         << endl;
+         << format(flow.top()).c_str() << " m, body force " << format(flow.bodyForce()).c_str()
+         << " m/s^2 (u* = " << s.wind.uStar << " m/s)" << endl;
     // With adjustTimeStep the step follows maxCo (and maxDeltaT) of the controlDict as in
     // OpenFOAM's transient solvers: cut to the Courant limit at once, grown by at most 20 %.
     const Foam::dictionary& control = runTime.controlDict();
@@ -134,8 +133,8 @@ void runFluidOnly(const CaseSettings& s, Foam::Time& runTime)
         runTime.write();
     }
     Info << "Flow alone: t = " << runTime.timeName() << " s, bed shear stress / u*^2 = "
-         << format(flow.bedShearStress() / (s.wind.uStar * s.wind.uStar)).c_str()
-         << ", wall time " << format(secondsSince(start), 3).c_str() << " s" << endl;
+         << format(flow.bedShearStress() / (s.wind.uStar * s.wind.uStar)).c_str() << ", wall time "
+         << format(secondsSince(start), 3).c_str() << " s" << endl;
 }
 
 // A parallel coupled run exchanges each grain with the cells of its own rank: the mesh must be
@@ -167,8 +166,10 @@ void requireMatchingSlabs(const WindFlow& flow, const dem::Box<D>& box, int slab
         const double sz = box.length[dem::spanwiseAxis] / slabsAlongZ;
         const double z[2] = {(rank / alongX) * sz, (rank / alongX + 1) * sz};
         const double mz[2] = {local.min().z() - origin.z(), local.max().z() - origin.z()};
-        matches = matches && std::abs(mz[0] - z[0]) < 1e-6 * sz && std::abs(mz[1] - z[1]) < 1e-6 * sz;
-        where << ", z = " << mz[0] << " .. " << mz[1] << " m and " << z[0] << " .. " << z[1] << " m";
+        matches =
+            matches && std::abs(mz[0] - z[0]) < 1e-6 * sz && std::abs(mz[1] - z[1]) < 1e-6 * sz;
+        where << ", z = " << mz[0] << " .. " << mz[1] << " m and " << z[0] << " .. " << z[1]
+              << " m";
     }
     if (!Foam::returnReduce(matches, Foam::andOp<bool>()))
     {
@@ -177,9 +178,8 @@ void requireMatchingSlabs(const WindFlow& flow, const dem::Box<D>& box, int slab
             << " (on every rank that differs). Use method simple with n (" << alongX << " 1 "
             << std::max(1, slabsAlongZ) << ") on a mesh whose cells divide by those numbers, then "
             << "decomposePar -force";
-        throw dem::BedFileError(std::string(flow.mesh().time().globalPath()) +
-                                    "/system/decomposeParDict",
-                                msg.str());
+        throw dem::BedFileError(
+            std::string(flow.mesh().time().globalPath()) + "/system/decomposeParDict", msg.str());
     }
 }
 
@@ -225,7 +225,8 @@ template <int D> void SolvedWind<D>::loadSpinUp()
     const double uStar0 = kept.get<Foam::scalar>("uStar");
     const Foam::word mode = kept.get<Foam::word>("mode");
     const Foam::label cells = kept.get<Foam::label>("cells");
-    const Foam::label allCells = Foam::returnReduce(flow.mesh().nCells(), Foam::sumOp<Foam::label>());
+    const Foam::label allCells =
+        Foam::returnReduce(flow.mesh().nCells(), Foam::sumOp<Foam::label>());
     if (mode != name(s_.coupling.mode) || cells != allCells || !(uStar0 > 0))
     {
         std::ostringstream msg;
@@ -296,7 +297,6 @@ void SolvedWind<D>::checkExplicitReaction(dem::Simulation<D>& sim, const Ranks<D
              << "below " << format(fluidStep / stiffness, 3).c_str() << " s avoids it" << endl;
     }
 }
-
 
 // On a restart: the flow's time of the last write, before the flow reads its fields.
 template <int D> void SolvedWind<D>::prepare(bool restart)
@@ -418,9 +418,8 @@ void SolvedWind<D>::exchangeMomentum(dem::Simulation<D>& sim, const char* phase,
     }
     Ranks<D>& ranks = *ranks_;
     MomentumBalance b = exchangeClock_.time(
-        [&] {
-            return exchange_->deposit(sim.particles(), sim.ownedGrains(), s_.fluid.density, dt);
-        });
+        [&]
+        { return exchange_->deposit(sim.particles(), sim.ownedGrains(), s_.fluid.density, dt); });
     b.grains = ranks.sum(b.grains);
     b.fluid = ranks.sum(b.fluid);
     b.magnitude = ranks.sum(b.magnitude);
@@ -429,8 +428,8 @@ void SolvedWind<D>::exchangeMomentum(dem::Simulation<D>& sim, const char* phase,
     if (ranks.master())
     {
         const double uStar = s_.wind.uStar;
-        momentumLog_ << runTime_.value() << ',' << phase << ',' << b.grains << ',' << b.fluid
-                     << ',' << b.relativeError() << ',' << shear / (uStar * uStar) << std::endl;
+        momentumLog_ << runTime_.value() << ',' << phase << ',' << b.grains << ',' << b.fluid << ','
+                     << b.relativeError() << ',' << shear / (uStar * uStar) << std::endl;
     }
 }
 
@@ -463,7 +462,8 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
         ++runTime_;
         if (twoWay()) // (in oneWay the held grains need no wind)
         {
-            exchangeClock_.time([&] { exchange_->interpolate(sim.particles(), sim.ownedGrains()); });
+            exchangeClock_.time([&]
+                                { exchange_->interpolate(sim.particles(), sim.ownedGrains()); });
             // The held grains' drag, without disturbing the forces the next DEM step starts from.
             auto& force = sim.particles().force;
             const std::vector<dem::Vec<D>> kept(force.begin(), force.end());
@@ -474,8 +474,7 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
         }
         fluidClock_.time([&] { flow_->solve(); });
         runTime_.write();
-        if (ranks.any(Clock::now() - lastReport > std::chrono::seconds(10)) ||
-            k + 1 == spinUpSteps)
+        if (ranks.any(Clock::now() - lastReport > std::chrono::seconds(10)) || k + 1 == spinUpSteps)
         {
             lastReport = Clock::now();
             Info << "Spin-up: t = " << runTime_.timeName() << " s of " << s_.coupling.spinUpTime
@@ -502,8 +501,9 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
     if (!restart)
     {
         sim.setTime(0.0, 0);
-        Info << "Release at t = " << runTime_.timeName() << " s (bed shear stress / u*^2 = "
-             << format(shearAtRelease_, 4).c_str() << ")" << endl;
+        Info << "Release at t = " << runTime_.timeName()
+             << " s (bed shear stress / u*^2 = " << format(shearAtRelease_, 4).c_str() << ")"
+             << endl;
     }
     if (twoWay() && !restart) // (at the release; a restart must not disturb the exposure)
     {
@@ -533,8 +533,8 @@ template <int D> void SolvedWind<D>::afterSteps(dem::Simulation<D>& sim, Ranks<D
 // instant: the state to restart from.
 template <int D>
 void SolvedWind<D>::write(Output<D>& output, dem::Simulation<D>& sim, Ranks<D>& ranks,
-                          const dem::WindDrag<D>& drag,
-                          const dem::EntrainmentMonitor<D>& monitor, double zeroPlane, bool force)
+                          const dem::WindDrag<D>& drag, const dem::EntrainmentMonitor<D>& monitor,
+                          double zeroPlane, bool force)
 {
     if (output.maybeWrite(sim, ranks, drag, monitor, zeroPlane, force))
     {

@@ -81,8 +81,8 @@ public:
                 bool restart) override;
     void setTimeStep(dem::Simulation<D>& sim, double limit) override;
     int stepsPerWindStep() const override { return interval_; }
-    bool spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDrag<D>& drag,
-                Output<D>& output, bool restart) override;
+    bool spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDrag<D>& drag, Output<D>& output,
+                bool restart) override;
     void beforeSteps(dem::Simulation<D>& sim, dem::WindDrag<D>& drag) override;
     void afterSteps(dem::Simulation<D>& sim, Ranks<D>& ranks) override;
     void write(Output<D>& output, dem::Simulation<D>& sim, Ranks<D>& ranks,
@@ -101,18 +101,18 @@ private:
     bool restart_ = false;
     std::unique_ptr<WindFlow> flow_;
     std::unique_ptr<GrainFlowExchange<D>> exchange_;
-    double releaseTime_ = 0.0;      // [s] on the flow's clock
-    double shearAtRelease_ = 0.0;   // bed shear stress / (rho u*^2)
-    double fluidStep_ = 0.0;        // [s]
-    double demStep_ = 0.0;          // [s]
-    int interval_ = 1;              // DEM steps per fluid step
-    double worstImbalance_ = 0.0;   // of the momentum exchanged in a step
+    double releaseTime_ = 0.0;    // [s] on the flow's clock
+    double shearAtRelease_ = 0.0; // bed shear stress / (rho u*^2)
+    double fluidStep_ = 0.0;      // [s]
+    double demStep_ = 0.0;        // [s]
+    int interval_ = 1;            // DEM steps per fluid step
+    double worstImbalance_ = 0.0; // of the momentum exchanged in a step
     Stopwatch fluidClock_, exchangeClock_;
     Clock::time_point demStart_; // of this fluid step's DEM sub-steps
     double demSeconds_ = 0.0;    // [s] wall time of the DEM sub-steps
     RunFigures figures_;         // as summary.json has them
-    std::ofstream momentumLog_;     // (the master's)
-    Ranks<D>* ranks_ = nullptr;     // set by spinUp
+    std::ofstream momentumLog_;  // (the master's)
+    Ranks<D>* ranks_ = nullptr;  // set by spinUp
     dem::WindDrag<D>* drag_ = nullptr;
 
     bool twoWay() const { return s_.coupling.twoWay(); }

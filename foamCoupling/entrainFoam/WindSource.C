@@ -14,8 +14,8 @@ template <int D> void PrescribedWind<D>::setTimeStep(dem::Simulation<D>& sim, do
     {
         sim.setTime(0.0, 0); // the wind starts at t = 0
     }
-    Foam::Info << "Wind: log law, u* = " << s_.wind.uStar << " m/s, z0 = "
-               << format(s_.roughnessLength()).c_str() << " m; DEM step "
+    Foam::Info << "Wind: log law, u* = " << s_.wind.uStar
+               << " m/s, z0 = " << format(s_.roughnessLength()).c_str() << " m; DEM step "
                << format(sim.timeStep()).c_str() << " s (" << s_.numerics.timeStepFactor
                << " of the stable limit " << format(limit).c_str() << " s, stiffness scale "
                << s_.numerics.stiffnessScale << ")" << Foam::endl;

@@ -29,8 +29,8 @@ public:
     // Before the bed is read: a coupled restart sets the flow's clock from its restart state.
     virtual void prepare(bool restart) { (void)restart; }
     // With the bed and the drag made: checks the wind against the bed and starts it.
-    virtual void attach(dem::Simulation<D>& sim, const dem::BedSummary& bed,
-                        dem::WindDrag<D>& drag, bool restart) = 0;
+    virtual void attach(dem::Simulation<D>& sim, const dem::BedSummary& bed, dem::WindDrag<D>& drag,
+                        bool restart) = 0;
     // Sets the DEM time step from the stable limit (numerics/timeStepFactor of it, or what the
     // fluid step divides into) and prints the wind's line.
     virtual void setTimeStep(dem::Simulation<D>& sim, double limit) = 0;

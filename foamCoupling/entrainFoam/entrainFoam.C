@@ -24,12 +24,12 @@
 #include "BedSetup.H"
 #include "DemDictionary.H"
 #include "Entrainment.H"
-#include "SolvedWind.H"
-#include "WindSource.H"
 #include "EntrainmentOutput.H"
 #include "RunOutput.H"
+#include "SolvedWind.H"
 #include "TextOutput.H"
 #include "VtkWriter.H"
+#include "WindSource.H"
 
 #include "IOdictionary.H"
 #include "OSspecific.H"
@@ -48,8 +48,8 @@ namespace
 {
 
 using entrain::Clock;
-using entrain::Ranks;
 using entrain::format;
+using entrain::Ranks;
 using entrain::secondsSince;
 
 // What the command line and system/controlDict say about the run.
@@ -84,9 +84,8 @@ dem::Simulation<D> loadBed(const entrain::CaseSettings& s, const RunOptions& o,
                   : entrain::loadSandBed<D>(bedPath, s);
     bed = o.restart ? dem::summarise(sim, s.particles.diameter, s.wind.zeroPlaneDepth)
                     : entrain::installCaseCrust(sim, s);
-    Foam::Info << "Bed: " << bed.grains << " grains, surface "
-               << format(bed.surfaceHeight).c_str() << " m, zero plane "
-               << format(bed.zeroPlane).c_str() << " m";
+    Foam::Info << "Bed: " << bed.grains << " grains, surface " << format(bed.surfaceHeight).c_str()
+               << " m, zero plane " << format(bed.zeroPlane).c_str() << " m";
     if (bed.bonds > 0)
     {
         Foam::Info << "; crust CT = " << s.crust.thickness << " D, CS = " << s.crust.strength
@@ -98,7 +97,8 @@ dem::Simulation<D> loadBed(const entrain::CaseSettings& s, const RunOptions& o,
 }
 
 template <int D>
-void printRanks(const Ranks<D>& ranks, const dem::Simulation<D>& sim, const entrain::CaseSettings& s)
+void printRanks(const Ranks<D>& ranks, const dem::Simulation<D>& sim,
+                const entrain::CaseSettings& s)
 {
     if (!ranks.parallel())
     {
@@ -110,10 +110,10 @@ void printRanks(const Ranks<D>& ranks, const dem::Simulation<D>& sim, const entr
                << format(sim.box().length[0] / alongX / d, 4).c_str() << " d along x";
     if (s.numerics.slabsAlongZ > 1)
     {
-        Foam::Info << " by " << s.numerics.slabsAlongZ << " of "
-                   << format(sim.box().length[dem::spanwiseAxis] / s.numerics.slabsAlongZ / d, 4)
-                          .c_str()
-                   << " d along z";
+        Foam::Info
+            << " by " << s.numerics.slabsAlongZ << " of "
+            << format(sim.box().length[dem::spanwiseAxis] / s.numerics.slabsAlongZ / d, 4).c_str()
+            << " d along z";
     }
     Foam::Info << Foam::endl;
 }
@@ -172,8 +172,8 @@ template <int D> bool timeLoop(Run<D>& r, Clock::time_point start)
             const std::string wind = r.wind.progress();
             Foam::Info << "t = " << format(r.sim.time()).c_str() << " s ("
                        << format(100 * done, 3).c_str() << " %), ETA "
-                       << format(wall / done * (1 - done), 3).c_str() << " s, airborne "
-                       << airborne << ", entrained " << entrained << ", bonds broken " << broken;
+                       << format(wall / done * (1 - done), 3).c_str() << " s, airborne " << airborne
+                       << ", entrained " << entrained << ", bonds broken " << broken;
             if (!wind.empty())
             {
                 Foam::Info << ", " << wind.c_str();
@@ -197,8 +197,8 @@ void finish(Run<D>& r, Clock::time_point start, double cpuStart, long firstDemSt
     using Foam::endl;
     using Foam::Info;
     r.wind.write(r.output, r.sim, r.ranks, r.drag, r.monitor, r.bed.zeroPlane, true);
-    entrain::RunFigures f = entrain::runFigures(r.sim, r.bed, r.s, r.s.wind.uStar,
-                                                secondsSince(start), stoppedEarly);
+    entrain::RunFigures f =
+        entrain::runFigures(r.sim, r.bed, r.s, r.s.wind.uStar, secondsSince(start), stoppedEarly);
     f.bondsBroken = r.ranks.bondsBroken();
     f.wallTime = r.ranks.max(f.wallTime);
     f.cpuTime = r.ranks.max(entrain::cpuSeconds() - cpuStart);
@@ -217,8 +217,7 @@ void finish(Run<D>& r, Clock::time_point start, double cpuStart, long firstDemSt
         Info << "Load per rank:" << Foam::nl << load.c_str();
     }
     const long steps = r.sim.steps() - firstDemStep;
-    Info << "Entrained " << events.size() << " grains in " << format(r.sim.time()).c_str()
-         << " s";
+    Info << "Entrained " << events.size() << " grains in " << format(r.sim.time()).c_str() << " s";
     if (!events.empty())
     {
         Info << ", response time " << format(events.front().time).c_str() << " s";
@@ -231,16 +230,15 @@ void finish(Run<D>& r, Clock::time_point start, double cpuStart, long firstDemSt
     if (r.sim.sleeping().enabled)
     {
         Info << "Sleeping grains: " << r.sim.sleepingGrains() << " of " << r.sim.ownedGrains()
-             << " asleep at the end; " << r.sim.fallsAsleep() << " fell asleep, "
-             << r.sim.wakeUps() << " woke up" << endl;
+             << " asleep at the end; " << r.sim.fallsAsleep() << " fell asleep, " << r.sim.wakeUps()
+             << " woke up" << endl;
     }
     Info << "Wrote " << out.c_str() << "/" << r.wind.outputs().c_str() << endl;
 }
 
 // One run, whatever the wind (coupling/mode): the bed, the wind source, the drag and the
 // monitor of take-offs, the time loop, the outputs.
-template <int D>
-void run(const entrain::CaseSettings& s, const RunOptions& o, Foam::Time& runTime)
+template <int D> void run(const entrain::CaseSettings& s, const RunOptions& o, Foam::Time& runTime)
 {
     entrain::Output<D> output(o.caseDir, o.vtkInterval, s);
     const std::unique_ptr<entrain::WindSource<D>> wind =

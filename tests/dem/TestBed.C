@@ -6,11 +6,11 @@
 
 #include <cstdio>
 #include <cstring>
-#include <unistd.h>
 #include <fstream>
 #include <gtest/gtest.h>
 #include <iostream>
 #include <iterator>
+#include <unistd.h>
 
 using namespace dem;
 using namespace dem::test;
@@ -73,9 +73,9 @@ TEST(Bed, NarrowPaperBedIsCalmAndDense)
 
 TEST(Bed, Small3DBedIsARandomSpherePackingWithItsSurfaceAtTheCut)
 {
-    // 8 d x 8 d of floor, 900 grains placed 60 d high (twice what the cut keeps), cut at 6 d: a shallow bed whose
-    // porosity must lie within that of random packings of spheres, 0.36 (close) to 0.44 (loose),
-    // and whose plan-weighted surface sits within half a diameter of the cut.
+    // 8 d x 8 d of floor, 900 grains placed 60 d high (twice what the cut keeps), cut at 6 d: a
+    // shallow bed whose porosity must lie within that of random packings of spheres, 0.36 (close)
+    // to 0.44 (loose), and whose plan-weighted surface sits within half a diameter of the cut.
     BedParameters b;
     b.length = 8;
     b.width = 8;
@@ -444,8 +444,8 @@ TEST(BedBuilder, RecipeNamesTheKeyThatChangesTheGrains)
     expectDifference(BedBuilder<2>(g, fewer, c, 1e-3).recipe(), "bed/grains", "8000", "2000");
     GrainParameters spread = g;
     spread.diameterSpread = 0.2;
-    expectDifference(BedBuilder<2>(spread, b, c, 1e-3).recipe(), "particles/diameterSpread",
-                     "0.1", "0.2");
+    expectDifference(BedBuilder<2>(spread, b, c, 1e-3).recipe(), "particles/diameterSpread", "0.1",
+                     "0.2");
     ContactParameters rough = c;
     rough.friction = 0.5;
     expectDifference(BedBuilder<2>(g, b, rough, 1e-3).recipe(), "contact/friction", "0.3", "0.5");
@@ -487,8 +487,8 @@ TEST(BedFile, RecordsTheRecipeAndStillReadsVersionOneFiles)
 {
     auto sim = narrowBed();
     BedFileInfo info{2, diameter, density, 1, 0, 0, ""};
-    info.recipe = BedBuilder<2>(GrainParameters{}, narrowBedParameters(), ContactParameters{}, 1.0)
-                      .recipe();
+    info.recipe =
+        BedBuilder<2>(GrainParameters{}, narrowBedParameters(), ContactParameters{}, 1.0).recipe();
     const std::string path = tempPath("bedRecipe.dat"), old = tempPath("bedVersion1.dat");
     writeBed(path, sim, info);
     EXPECT_EQ(readBedInfo(path).recipe, info.recipe);

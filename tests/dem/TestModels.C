@@ -45,6 +45,41 @@ template <class F> std::string inputError(F&& f, std::string* key = nullptr)
 }
 } // namespace
 
+// Coefficients that record the keys a model reads.
+class Recording : public MapCoefficients
+{
+public:
+    using MapCoefficients::MapCoefficients;
+    double number(const std::string& key) const override
+    {
+        read.push_back(key);
+        return MapCoefficients::number(key);
+    }
+    std::pair<double, double> range(const std::string& key) const override
+    {
+        read.push_back(key);
+        return MapCoefficients::range(key);
+    }
+    mutable std::vector<std::string> read;
+};
+
+// A model's keys() (the allowed keys of its <model>Coeffs) are exactly the keys its read() reads.
+TEST(Models, EachModelDeclaresTheKeysItReads)
+{
+    Recording contact("c");
+    contact.set("normalStiffness", 1e5).set("tangentialStiffness", 1e5);
+    contact.set("normalDampingRatio", 0.2).set("tangentialDampingRatio", 0.2).set("friction", 0.3);
+    LinearSpringDashpot::read(contact);
+    EXPECT_EQ(contact.read, ContactModels::keysOf("linearSpringDashpot"));
+    Recording bond("b");
+    bond.set("youngsModulus", 1e6).set("stiffnessRatio", 1).set("normalStrength", 4e4, 5e4);
+    bond.set("shearStrength", 4e4, 5e4);
+    ParallelBond::read(bond);
+    EXPECT_EQ(bond.read, BondModels::keysOf("parallelBond"));
+    EXPECT_TRUE(DragModels::keysOf("schillerNaumann").empty());
+    EXPECT_TRUE(ContactModels::keysOf("bogus").empty());
+}
+
 TEST(Models, TablesListTheirModels)
 {
     EXPECT_EQ(ContactModels::names(), std::vector<std::string>{"linearSpringDashpot"});

@@ -80,11 +80,12 @@ TEST(Sleeping, CalmBedFallsAsleepAndStaysWhereTheAwakeBedIs)
     EXPECT_GT(fraction, 0.9) << "fraction asleep after " << calmSteps << " steps";
     // The sleeping bed is where the awake one is, to 1e-5 of a diameter...
     EXPECT_LT(maxDistance(awake, sleeping), 1e-5 * diameter);
-    std::cout << "asleep " << fraction << ", max distance " << maxDistance(awake, sleeping) / diameter
-              << " d\n";
+    std::cout << "asleep " << fraction << ", max distance "
+              << maxDistance(awake, sleeping) / diameter << " d\n";
     // ... and holds the same energy: potential to 1e-9 of N m g d, elastic to 1e-3.
     const Energy ea = awake.energy(), es = sleeping.energy();
-    EXPECT_LT(std::abs(ea.gravitational - es.gravitational), 1e-9 * n * grainMass() * 9.81 * diameter);
+    EXPECT_LT(std::abs(ea.gravitational - es.gravitational),
+              1e-9 * n * grainMass() * 9.81 * diameter);
     EXPECT_LT(std::abs(ea.elastic - es.elastic), 1e-3 * ea.elastic);
     // The kinetic energy is that of the few grains that roll on the floor (no rolling
     // resistance: they roll on for ever), which stay awake; the same in both beds to 1e-3.
@@ -170,15 +171,16 @@ TEST(Sleeping, DroppedGrainWakesItsNeighboursAndBouncesAsOnTheAwakeBed)
     const std::size_t dropped = p.size() - 1;
     const long wakeUpsBefore = sleeping.wakeUps();
     bool topWoke = false;
-    double apart = 0.0; // [m] largest distance of the dropped grain between the two runs
+    double apart = 0.0;       // [m] largest distance of the dropped grain between the two runs
     const long steps = 30000; // 8 ms: fall (2.5 ms), impact, the grain comes to rest
     for (long s = 0; s < steps; ++s)
     {
         sleeping.step();
         awake.step();
         topWoke = topWoke || !sleeping.asleep(top);
-        apart = std::max(apart, (sleeping.particles().position[dropped] -
-                                 awake.particles().position[dropped]).norm());
+        apart = std::max(
+            apart,
+            (sleeping.particles().position[dropped] - awake.particles().position[dropped]).norm());
     }
     EXPECT_TRUE(topWoke) << "the grain hit should wake";
     EXPECT_GT(sleeping.wakeUps() - wakeUpsBefore, 1) << "the impact wakes more than the grain hit";
@@ -240,8 +242,8 @@ TEST(Sleeping, BrokenBondWakesItsGrains)
         sim.run(3);
         EXPECT_FALSE(sim.asleep(a));
         EXPECT_EQ(sim.bondsBroken(), breaks ? 1u : 0u);
-        EXPECT_EQ(sim.asleep(b), !breaks) << (breaks ? "a broken bond wakes its grains"
-                                                     : "an intact bond keeps b asleep");
+        EXPECT_EQ(sim.asleep(b), !breaks)
+            << (breaks ? "a broken bond wakes its grains" : "an intact bond keeps b asleep");
     }
 }
 

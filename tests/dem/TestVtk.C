@@ -56,8 +56,8 @@ TEST(Vtk, GrainsBondsAndSeries)
     writeBondsVtp(bonds, sim);
     const std::string g = slurp(grains), b = slurp(bonds);
     EXPECT_NE(g.find("NumberOfPoints=\"3\""), std::string::npos);
-    for (const char* array : {"radius", "velocity", "angularVelocity", "group", "exposed",
-                              "entrained", "id", "rank"})
+    for (const char* array :
+         {"radius", "velocity", "angularVelocity", "group", "exposed", "entrained", "id", "rank"})
     {
         EXPECT_NE(g.find("Name=\"" + std::string(array) + "\""), std::string::npos) << array;
     }

@@ -179,9 +179,9 @@ TYPED_TEST(WindTest, FreeGrainsOnlyCountsABondedGrainOnceItsBondIsBroken)
         // two touching grains, bonded, rising together at 0.1 m/s (scripted)
         for (int k = 0; k < 2; ++k)
         {
-            sim.addGrain(vec<D>((4 + 2 * radius / diameter * k) * diameter, surface - radius,
-                                5 * diameter),
-                         radius, density);
+            sim.addGrain(
+                vec<D>((4 + 2 * radius / diameter * k) * diameter, surface - radius, 5 * diameter),
+                radius, density);
             sim.fixGrain(k);
             sim.particles().velocity[k][verticalAxis] = 0.1;
         }

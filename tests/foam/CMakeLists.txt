@@ -90,8 +90,10 @@ foreach(_dim 2 3)
   endforeach()
 endforeach()
 
-# Unit tests of the coupling layer's own helpers (the JSON reader).
-add_executable(foamCouplingTests TestJsonReader.C)
-target_link_libraries(foamCouplingTests PRIVATE foamCoupling GTest::gtest_main)
+# Unit tests of the coupling layer's helpers that need no OpenFOAM (the JSON reader), built from
+# their sources so that the test program starts without OpenFOAM's environment.
+add_executable(foamCouplingTests TestJsonReader.C ${PROJECT_SOURCE_DIR}/foamCoupling/JsonReader.C)
+target_include_directories(foamCouplingTests PRIVATE ${PROJECT_SOURCE_DIR}/foamCoupling)
+target_link_libraries(foamCouplingTests PRIVATE dem GTest::gtest_main)
 target_compile_options(foamCouplingTests PRIVATE ${ENTRAIN_CXX_WARNINGS})
 gtest_discover_tests(foamCouplingTests PROPERTIES LABELS foam)

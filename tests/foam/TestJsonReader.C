@@ -12,13 +12,16 @@ using entrain::jsonTopLevelNumber;
 TEST(JsonReader, FindsATopLevelNumberInAnyLayout)
 {
     EXPECT_EQ(jsonTopLevelNumber("{\"creationTime\": 12.5}", "creationTime"), 12.5);
-    EXPECT_EQ(jsonTopLevelNumber("{\n  \"a\": 1,\n  \"creationTime\":-3e2\n}", "creationTime"), -300);
-    EXPECT_EQ(jsonTopLevelNumber("{\"a\":{\"creationTime\":1},\"creationTime\":2}", "creationTime"), 2);
+    EXPECT_EQ(jsonTopLevelNumber("{\n  \"a\": 1,\n  \"creationTime\":-3e2\n}", "creationTime"),
+              -300);
+    EXPECT_EQ(jsonTopLevelNumber("{\"a\":{\"creationTime\":1},\"creationTime\":2}", "creationTime"),
+              2);
 }
 
 TEST(JsonReader, IgnoresTheKeyInsideStringsAndNestedValues)
 {
-    const std::string text = "{\"note\": \"\\\"creationTime\\\": 7\", \"list\": [1, {\"creationTime\": 8}]}";
+    const std::string text =
+        "{\"note\": \"\\\"creationTime\\\": 7\", \"list\": [1, {\"creationTime\": 8}]}";
     EXPECT_TRUE(std::isnan(jsonTopLevelNumber(text, "creationTime")));
 }
 

@@ -13,6 +13,7 @@ foreach(ranks 1 2 3 4)
     ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
 endforeach()
 
+if(ENTRAIN_WITH_OPENFOAM) # (createBed and entrainFoam are built with OpenFOAM only)
 # entrainFoam -parallel against the serial run: a 2D sand bed, a 2D crust, a 3D bed, each continued
 # from one restart state on 1, 2 and 3 ranks, and a coupled threshold search with 2-rank trials.
 foreach(_kind sand2D crust2D bed3D coupled)
@@ -27,3 +28,4 @@ add_test(NAME parallel.runFunctions
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testRunFunctions ${CMAKE_SOURCE_DIR})
 set_tests_properties(parallel.runFunctions PROPERTIES LABELS "case;parallel" TIMEOUT 300
   PROCESSORS 2)
+endif()

@@ -179,9 +179,9 @@ template <int D> int run(const Options& o, std::istringstream& in, const double 
     {
         smallest = std::min(smallest, 2.0 * r);
     }
-    dem::WindDrag<D> drag(dem::LogLawWind{o.uStar, 0.4, o.roughness > 0 ? o.roughness : 1.0,
-                                          o.zeroPlane},
-                          dem::FluidProperties{}, 0.1 * smallest, o.exposureInterval, box);
+    dem::WindDrag<D> drag(
+        dem::LogLawWind{o.uStar, 0.4, o.roughness > 0 ? o.roughness : 1.0, o.zeroPlane},
+        dem::FluidProperties{}, 0.1 * smallest, o.exposureInterval, box);
     if (o.uStar > 0.0)
     {
         sim.addForceHook([&](dem::Simulation<D>& s) { drag.apply(s); });

@@ -101,6 +101,11 @@ public:
 
     explicit ParallelBond(const BondParameters& b = {}) : coeffs_(b) {}
     static ParallelBond read(const Coefficients& coeffs);
+    // The keys of parallelBondCoeffs.
+    static std::vector<std::string> keys()
+    {
+        return {"youngsModulus", "stiffnessRatio", "normalStrength", "shearStrength"};
+    }
 
     const BondParameters& coeffs() const { return coeffs_; }
     std::vector<std::pair<std::string, double>> coefficientList() const;
@@ -130,7 +135,7 @@ public:
     bool advance(Bond<D>& b, double ri, double rj, const Vec<D>& normal, double vn,
                  const Vec<D>& slip, const Spin<D>& relativeSpin, double historyDt) const
     {
-        const double kn = normalStiffness(ri, rj); // [Pa/m] per area, E / L
+        const double kn = normalStiffness(ri, rj);             // [Pa/m] per area, E / L
         const double ks = kn * (1.0 / coeffs_.stiffnessRatio); // (as shearStiffness)
         const double area = bond::area(b.radius);
         const double inertia = bond::secondMoment(b.radius);

@@ -9,7 +9,6 @@
 namespace dem
 {
 
-
 namespace contact
 {
 

@@ -19,8 +19,8 @@
 // Every coefficient is required in a case file. numerics/stiffnessScale multiplies kn and ks.
 #pragma once
 
-#include "models/contact/ContactLaw.H"
 #include "models/Coefficients.H"
+#include "models/contact/ContactLaw.H"
 
 #include <cmath>
 #include <string>
@@ -55,6 +55,12 @@ public:
     }
     // Reads and checks the five coefficients (InputError names the key).
     static LinearSpringDashpot read(const Coefficients& coeffs);
+    // The keys of linearSpringDashpotCoeffs.
+    static std::vector<std::string> keys()
+    {
+        return {"normalStiffness", "tangentialStiffness", "normalDampingRatio",
+                "tangentialDampingRatio", "friction"};
+    }
 
     const ContactParameters& coeffs() const { return coeffs_; }
     // (name, value) of every coefficient, for the bed file's recipe and for messages.

@@ -20,6 +20,7 @@ public:
     static constexpr const char* typeName = "schillerNaumann";
 
     static SchillerNaumann read(const Coefficients&) { return {}; }
+    static std::vector<std::string> keys() { return {}; }
     std::vector<std::pair<std::string, double>> coefficientList() const { return {}; }
 
     // [-] the drag over Stokes drag at grain Reynolds number re

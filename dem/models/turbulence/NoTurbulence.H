@@ -20,6 +20,7 @@ public:
     static constexpr bool active = false;
 
     static NoTurbulence read(const Coefficients&) { return {}; }
+    static std::vector<std::string> keys() { return {}; }
     std::vector<std::pair<std::string, double>> coefficientList() const { return {}; }
 
     // [m/s] the fluctuating velocity at grain i of the given position at time t: none.

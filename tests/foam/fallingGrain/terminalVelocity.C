@@ -87,19 +87,20 @@ template <int D> int run(Foam::Time& runTime, bool twoWay)
         sim.run(interval);
         if (twoWay)
         {
-            worst = std::max(worst, exchange.deposit(sim.particles(), sim.ownedGrains(),
-                                                     fluid.density, fluidStep)
-                                        .relativeError());
+            worst = std::max(
+                worst,
+                exchange.deposit(sim.particles(), sim.ownedGrains(), fluid.density, fluidStep)
+                    .relativeError());
         }
         flow.solve();
     }
     exchange.interpolate(sim.particles(), sim.ownedGrains());
     const double v = -sim.particles().velocity[0][dem::verticalAxis];
     const double slip = v + sim.particles().fluidVelocity[0][dem::verticalAxis];
-    std::cout << "terminalVelocity " << D << "D " << (twoWay ? "twoWay" : "oneWay")
-              << ": after " << 5 * tp << " s (5 T_p) the grain falls at " << v
-              << " m/s, the air at it moves at " << sim.particles().fluidVelocity[0][dem::verticalAxis] << " m/s, slip "
-              << slip << " m/s; Schiller-Naumann terminal velocity " << vt << " m/s (Re "
+    std::cout << "terminalVelocity " << D << "D " << (twoWay ? "twoWay" : "oneWay") << ": after "
+              << 5 * tp << " s (5 T_p) the grain falls at " << v << " m/s, the air at it moves at "
+              << sim.particles().fluidVelocity[0][dem::verticalAxis] << " m/s, slip " << slip
+              << " m/s; Schiller-Naumann terminal velocity " << vt << " m/s (Re "
               << diameter * vt / fluid.kinematicViscosity << ")";
     if (twoWay)
     {
@@ -120,7 +121,8 @@ template <int D> int run(Foam::Time& runTime, bool twoWay)
     if (twoWay)
     {
         check(worst < 1e-10, "momentum not exchanged to 1e-10");
-        check(std::abs(sim.particles().fluidVelocity[0][dem::verticalAxis]) > 1e-6 * vt, "the air did not feel the grain");
+        check(std::abs(sim.particles().fluidVelocity[0][dem::verticalAxis]) > 1e-6 * vt,
+              "the air did not feel the grain");
     }
     return ok ? 0 : 1;
 }
