@@ -1,0 +1,156 @@
+// The run's files for ParaView and for a restart (RunOutput.H).
+#include "RunOutput.H"
+
+namespace entrain
+{
+
+template <int D>
+dem::WindDrag<D> caseWindDrag(const CaseSettings& s, double zeroPlane, const dem::Box<D>& box)
+{
+    const dem::LogLawWind wind{s.wind.uStar, s.wind.kappa, s.roughnessLength(), zeroPlane};
+    const dem::FluidProperties fluid{s.fluid.density, s.fluid.kinematicViscosity};
+    dem::WindDrag<D> drag(wind, fluid, 0.1 * s.smallestDiameter(), s.wind.exposureInterval, box);
+    drag.setModels(s.wind.dragModel, s.wind.turbulence); // wind/dragModel, wind/turbulence
+    return drag;
+}
+
+template <int D>
+RunFigures runFigures(const dem::Simulation<D>& sim, const dem::BedSummary& bed,
+                      const CaseSettings& s, double uStar, double wallTime, bool stoppedEarly)
+{
+    RunFigures f;
+    f.uStar = uStar;
+    f.simulatedTime = sim.time();
+    f.wallTime = wallTime;
+    f.bondsBroken = sim.bondsBroken();
+    f.grains = bed.grains;
+    f.crustGrains = bed.crustGrains;
+    f.bonds = bed.bonds;
+    f.timeStep = sim.timeStep();
+    f.stiffnessScale = s.numerics.stiffnessScale;
+    f.surfaceHeight = bed.surfaceHeight;
+    f.zeroPlane = bed.zeroPlane;
+    f.dimension = D;
+    f.stoppedEarly = stoppedEarly;
+    return f;
+}
+template <int D>
+bool Output<D>::maybeWrite(dem::Simulation<D>& sim, Ranks<D>& ranks, const dem::WindDrag<D>& drag,
+                           const dem::EntrainmentMonitor<D>& monitor, double zeroPlane, bool force)
+{
+    const bool due = sim.time() >= next_ - 1e-12;
+    const bool written = count_ > 0 && sim.time() <= lastTime_;
+    if (!(interval_ > 0.0) || written || !(due || force))
+    {
+        return false;
+    }
+    lastTime_ = sim.time();
+    const std::string k = std::to_string(count_++);
+    while (next_ <= sim.time() + 1e-12)
+    {
+        next_ += interval_;
+    }
+    // A list rebuilt here is rebuilt the same way when the state is read back, so that
+    // the continued run repeats this one exactly (dem::Simulation::restoreState).
+    sim.refreshNeighbours();
+    const dem::Simulation<D>& whole = ranks.whole();
+    const std::vector<dem::TakeoffEvent<D>> events = ranks.allEvents(monitor.events());
+    if (ranks.master())
+    {
+        dem::writeGrainsVtp(vtkFolder_ + "/particles_" + k + ".vtp", whole, owners(whole, ranks));
+        dem::writeBondsVtp(vtkFolder_ + "/bonds_" + k + ".vtp", whole);
+        grains_.add(sim.time() + offset_, "particles_" + k + ".vtp");
+        bonds_.add(sim.time() + offset_, "bonds_" + k + ".vtp");
+        writeRestart(whole, drag, events, monitor.surfaceHeight(), zeroPlane);
+    }
+    return true;
+}
+
+template <int D>
+double Output<D>::restore(dem::Simulation<D>& sim, dem::WindDrag<D>& drag,
+                          dem::EntrainmentMonitor<D>& monitor, double& surface)
+{
+    std::ifstream in(restartFolder_ + "/run.dat");
+    std::string tag;
+    double zeroPlane = 0.0;
+    long lastUpdate = 0, exposed = 0, series = 0;
+    in >> tag >> surface >> zeroPlane >> lastUpdate >> next_ >> exposed;
+    if (!in || tag != "entrainFoamRestart1")
+    {
+        throw dem::BedFileError(restartFolder_ + "/run.dat", "is missing or not a restart file");
+    }
+    std::vector<double> fraction(exposed);
+    for (double& f : fraction)
+    {
+        in >> f;
+    }
+    in >> series;
+    for (long e = 0; e < series && in; ++e)
+    {
+        double t;
+        std::string g, b;
+        in >> t >> g >> b;
+        if (Foam::Pstream::master()) // (each add rewrites the .pvd)
+        {
+            grains_.add(t, g);
+            bonds_.add(t, b);
+        }
+    }
+    if (!in)
+    {
+        throw dem::BedFileError(restartFolder_ + "/run.dat", "is truncated");
+    }
+    count_ = series;
+    lastTime_ = sim.time();
+    drag.restoreExposure(sim.particles(), fraction, lastUpdate);
+    monitor = dem::EntrainmentMonitor<D>(surface, monitor.freeGrainsOnly());
+    monitor.restore(sim, readTakeoffCsv<D>(restartFolder_ + "/events.csv"));
+    return zeroPlane;
+}
+
+template <int D>
+std::vector<int> Output<D>::owners(const dem::Simulation<D>& whole, const Ranks<D>& ranks)
+{
+    const auto& p = whole.particles();
+    std::vector<int> rank(p.size(), 0);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        rank[i] = ranks.ownerOf(p.position[i]);
+    }
+    return rank;
+}
+
+template <int D>
+void Output<D>::writeRestart(const dem::Simulation<D>& whole, const dem::WindDrag<D>& drag,
+                             const std::vector<dem::TakeoffEvent<D>>& events, double surface,
+                             double zeroPlane)
+{
+    dem::writeBed(statePath(), whole, bedFileInfo(settings_));
+    writeTakeoffCsv<D>(restartFolder_ + "/events.csv", events);
+    std::ostringstream os;
+    const auto& exposure = whole.particles().exposure;
+    os << std::setprecision(17) << "entrainFoamRestart1 " << surface << ' ' << zeroPlane << ' '
+       << drag.lastUpdate() << ' ' << next_ << ' ' << exposure.size() << '\n';
+    for (double f : exposure)
+    {
+        os << f << '\n';
+    }
+    os << grains_.entries().size() << '\n';
+    for (std::size_t e = 0; e < grains_.entries().size(); ++e)
+    {
+        os << grains_.entries()[e].first << ' ' << grains_.entries()[e].second << ' '
+           << bonds_.entries()[e].second << '\n';
+    }
+    replaceFile(restartFolder_ + "/run.dat", os.str());
+}
+
+template dem::WindDrag<2> caseWindDrag<2>(const CaseSettings&, double, const dem::Box<2>&);
+template dem::WindDrag<3> caseWindDrag<3>(const CaseSettings&, double, const dem::Box<3>&);
+template RunFigures runFigures<2>(const dem::Simulation<2>&, const dem::BedSummary&,
+                                  const CaseSettings&, double, double, bool);
+template RunFigures runFigures<3>(const dem::Simulation<3>&, const dem::BedSummary&,
+                                  const CaseSettings&, double, double, bool);
+template class Output<2>;
+template class Output<3>;
+
+} // namespace entrain
