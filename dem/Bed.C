@@ -58,7 +58,7 @@ BedBuilder<D>::BedBuilder(const GrainParameters& grains, const BedParameters& be
 {
     grains_.validate();
     bed_.validate();
-    contact_.visit([](const auto& law) { law.coeffs().validate(); });
+    contact_.validate("contact");
     requirePositive("numerics/stiffnessScale", stiffnessScale_);
 }
 

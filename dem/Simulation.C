@@ -28,7 +28,7 @@ Simulation<D>::Simulation(const Box<D>& box, const ContactModel& contact,
                           const EngineSettings<D>& settings)
     : box_(box), contact_(contact), settings_(settings)
 {
-    contact_.visit([](const auto& law) { law.coeffs().validate(); });
+    contact_.validate("contact");
     requirePositive("numerics/stiffnessScale", settings_.stiffnessScale);
     if (settings_.sleeping.enabled)
     {
@@ -211,7 +211,7 @@ template <int D> void Simulation<D>::wakeAll()
 
 template <int D> void Simulation<D>::setBondModel(const BondModel& b)
 {
-    b.visit([](const auto& law) { law.coeffs().validate(); });
+    b.validate("crust");
     bondModel_ = b;
     timeStepChecked_ = false;
 }
@@ -604,6 +604,12 @@ template <int D> void Simulation<D>::run(long steps)
 
 template <int D> Energy Simulation<D>::energy() const
 {
+    // The springs' energy by the contact law's concrete type (one dispatch for the loops).
+    return contact_.visit([&](const auto& law) { return energyWith(law); });
+}
+
+template <int D> template <class Law> Energy Simulation<D>::energyWith(const Law& law) const
+{
     const auto& p = particles_;
     Energy e;
     for (std::size_t i = 0; i < ownedGrains(); ++i)
@@ -617,9 +623,7 @@ template <int D> Energy Simulation<D>::energy() const
         {
             if (overlaps[wall] > 0.0)
             {
-                e.elastic += contact_.visit(
-                    [&](const auto& law)
-                    { return law.elasticEnergy(overlaps[wall], wallShear_[wall][i]); });
+                e.elastic += law.elasticEnergy(overlaps[wall], wallShear_[wall][i]);
             }
         }
     }
@@ -633,8 +637,7 @@ template <int D> Energy Simulation<D>::energy() const
             const double overlap = p.radius[i] + p.radius[j] - d.norm();
             if (overlap > 0.0)
             {
-                e.elastic += contact_.visit([&](const auto& law)
-                                            { return law.elasticEnergy(overlap, list.shear[k]); });
+                e.elastic += law.elasticEnergy(overlap, list.shear[k]);
             }
         }
     }

@@ -354,6 +354,7 @@ private:
     // The half kick (and drift) of the listed grains, or of grains 0 .. count-1.
     template <bool Listed, bool Drift> void integrate(const int* grains, std::size_t count);
     void checkTimeStep() const;
+    template <class Law> Energy energyWith(const Law& law) const;
     void checkFinite() const;
 };
 

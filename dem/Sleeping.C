@@ -91,39 +91,41 @@ template <int D> void Simulation<D>::addRestLoads(bool add)
         }
     };
     const int rows = static_cast<int>(list.offset.size()) - 1;
-    for (int i = 0; i < rows; ++i)
-    {
-        for (int k = list.offset[i]; k < list.offset[i + 1]; ++k)
+    // The pairs, with the contact law's concrete type (one dispatch for the loop).
+    contact_.visit(
+        [&](const auto& law)
         {
-            const int j = list.partner[k];
-            if (!(asleep_[i] && asleep_[j] && (changing_[i] || changing_[j])))
+            for (int i = 0; i < rows; ++i)
             {
-                continue;
-            }
-            const VecD d = p.position[i] - p.position[j] - list.shift[list.image[k]];
-            const double reach = p.radius[i] + p.radius[j];
-            const double d2 = d.squaredNorm();
-            if (d2 >= reach * reach)
-            {
-                continue;
-            }
-            const double distance = std::sqrt(d2);
-            const VecD nrm = d / distance; // from j to i
-            VecD spring = list.shear[k];   // a copy: the rest load leaves the history as it is
-            VecD ft;
-            // The contact law at rest: no approach, no slip, no history increment.
-            const double fn = contact_.visit(
-                [&](const auto& law)
+                for (int k = list.offset[i]; k < list.offset[i + 1]; ++k)
                 {
-                    return law.force(reach - distance, list.sqrtEffectiveMass[k], 0.0, nrm,
-                                     VecD(VecD::Zero()), spring, 0.0, ft);
-                });
-            const VecD fc = fn * nrm + ft;
-            const SpinD nxf = Space<D>::cross(nrm, ft);
-            apply(i, fc, SpinD(-p.radius[i] * nxf));
-            apply(j, -fc, SpinD(-p.radius[j] * nxf));
-        }
-    }
+                    const int j = list.partner[k];
+                    if (!(asleep_[i] && asleep_[j] && (changing_[i] || changing_[j])))
+                    {
+                        continue;
+                    }
+                    const VecD d = p.position[i] - p.position[j] - list.shift[list.image[k]];
+                    const double reach = p.radius[i] + p.radius[j];
+                    const double d2 = d.squaredNorm();
+                    if (d2 >= reach * reach)
+                    {
+                        continue;
+                    }
+                    const double distance = std::sqrt(d2);
+                    const VecD nrm = d / distance; // from j to i
+                    VecD spring =
+                        list.shear[k]; // a copy: the rest load leaves the history as it is
+                    VecD ft;
+                    // The contact law at rest: no approach, no slip, no history increment.
+                    const double fn = law.force(reach - distance, list.sqrtEffectiveMass[k], 0.0,
+                                                nrm, VecD(VecD::Zero()), spring, 0.0, ft);
+                    const VecD fc = fn * nrm + ft;
+                    const SpinD nxf = Space<D>::cross(nrm, ft);
+                    apply(i, fc, SpinD(-p.radius[i] * nxf));
+                    apply(j, -fc, SpinD(-p.radius[j] * nxf));
+                }
+            }
+        });
     for (const auto& b : bonds_)
     {
         const int i = b.i, j = b.j;

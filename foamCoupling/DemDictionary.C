@@ -415,21 +415,16 @@ private:
     }
 };
 
-// A model's coefficients read from its dictionary (dem::Coefficients over a Section): records
-// the keys the model asks for, which are then the keys that dictionary may hold.
+// A model's coefficients read from its dictionary (dem::Coefficients over a Section). A missing
+// coefficient beside a present key that is not among known and is close to it is reported as
+// that key misspelt.
 class FoamCoefficients : public dem::Coefficients
 {
 public:
-    // known: the keys of the dictionary that are not the model's (in the flat layout); parent:
-    // the model's dictionary when the coefficients are read from its <model>Coeffs.
-    FoamCoefficients(const Section& section, Keys known, const Section* parent = nullptr)
-        : s_(section), known_(std::move(known)), parent_(parent)
-    {
-    }
+    FoamCoefficients(const Section& section, Keys known) : s_(section), known_(std::move(known)) {}
 
     bool found(const std::string& key) const override
     {
-        asked_.push_back(key);
         return s_.dictionary().found(Foam::word(key), Foam::keyType::LITERAL);
     }
     double number(const std::string& key) const override
@@ -444,31 +439,16 @@ public:
     }
     std::string path(const std::string& key) const override { return s_.qualified(key); }
     std::string prefix() const override { return s_.path(); }
-    const Keys& asked() const { return asked_; }
 
 private:
     const Section& s_;
     Keys known_;
-    const Section* parent_;
-    mutable Keys asked_;
 
     void require(const std::string& key) const
     {
-        asked_.push_back(key);
-        if (!s_.dictionary().found(Foam::word(key), Foam::keyType::LITERAL))
+        if (!found(key))
         {
-            if (parent_ && parent_->dictionary().found(Foam::word(key), Foam::keyType::LITERAL))
-            {
-                FatalIOErrorInFunction(parent_->dictionary())
-                    << "Entry " << parent_->qualified(key).c_str() << " in file "
-                    << fileOf(s_.dictionary()).c_str() << " belongs in " << s_.path().c_str()
-                    << ": with that sub-dictionary present the model reads its coefficients "
-                       "from it only"
-                    << Foam::exit(Foam::FatalIOError);
-            }
-            Keys known = known_;
-            known.insert(known.end(), asked_.begin(), asked_.end());
-            s_.reportMisspelling(key, known);
+            s_.reportMisspelling(key, known_);
         }
     }
 };
@@ -486,32 +466,37 @@ typename Table::Variant readModel(const Section& parent, const std::string& key,
                                  ? fallback
                                  : Table::names()[parent.choice(key, Table::names())];
     const std::string coeffsName = name + "Coeffs";
+    const Keys modelKeys = Table::keysOf(name);
     const Foam::dictionary* sub = dict.findDict(Foam::word(coeffsName), Foam::keyType::LITERAL);
     ownKeys.push_back(coeffsName);
-    // <name>Coeffs holds the model's keys and nothing else (checked at once, with the allowed
-    // list); in the flat layout the caller checks the dictionary with ownKeys.
-    const Section where(sub ? *sub : dict, Table::keysOf(name), {},
-                        sub ? parent.qualified(coeffsName) : parent.path(), sub != nullptr);
-    FoamCoefficients coeffs(where, sub ? Keys{} : ownKeys, sub ? &parent : nullptr);
-    typename Table::Variant model;
-    where.check([&] { model = Table::read(parent.qualified(key), name, coeffs); });
-    if (!sub)
+    if (sub)
     {
-        ownKeys.insert(ownKeys.end(), coeffs.asked().begin(), coeffs.asked().end());
-        return model;
-    }
-    where.checkKeys(coeffs.asked());
-    for (const std::string& k : coeffs.asked())
-    {
-        if (dict.found(Foam::word(k), Foam::keyType::LITERAL))
+        // With <name>Coeffs present the model reads its coefficients there only.
+        for (const std::string& k : modelKeys)
         {
-            FatalIOErrorInFunction(dict)
-                << "Entry " << parent.qualified(k).c_str() << " in file " << fileOf(dict).c_str()
-                << " is also given as " << where.qualified(k).c_str()
-                << ": keep one (the model's coefficients belong in " << coeffsName.c_str() << ")"
-                << Foam::exit(Foam::FatalIOError);
+            if (dict.found(Foam::word(k), Foam::keyType::LITERAL))
+            {
+                FatalIOErrorInFunction(dict)
+                    << "Entry " << parent.qualified(k).c_str() << " in file "
+                    << fileOf(dict).c_str() << " belongs in "
+                    << parent.qualified(coeffsName).c_str()
+                    << ": with that sub-dictionary present the model reads its coefficients "
+                       "from it only"
+                    << Foam::exit(Foam::FatalIOError);
+            }
         }
     }
+    else
+    {
+        ownKeys.insert(ownKeys.end(), modelKeys.begin(), modelKeys.end());
+    }
+    // <name>Coeffs holds the model's keys and nothing else (checked at once, with the allowed
+    // list); in the flat layout the caller checks the dictionary with ownKeys.
+    const Section where(sub ? *sub : dict, modelKeys, {},
+                        sub ? parent.qualified(coeffsName) : parent.path(), sub != nullptr);
+    const FoamCoefficients coeffs(where, sub ? modelKeys : ownKeys);
+    typename Table::Variant model;
+    where.check([&] { model = Table::read(parent.qualified(key), name, coeffs); });
     return model;
 }
 
@@ -571,7 +556,7 @@ dem::ContactModel readContactModel(const Foam::dictionary& contact)
     Keys keys = contactKeys;
     const dem::ContactModel model = readModel<dem::ContactModels>(s, "model", keys);
     s.checkKeys(keys);
-    if (const auto* law = std::get_if<dem::LinearSpringDashpot>(&model.variant()))
+    if (const auto* law = model.as<dem::LinearSpringDashpot>())
     {
         // libdem accepts ks = 0 (no tangential spring); in a case file it is a mistake.
         const std::string prefix = contact.found("linearSpringDashpotCoeffs")

@@ -11,18 +11,12 @@ namespace dem
 using BondModels = ModelTable<ParallelBond>;
 
 // The selected bond law; built from a law or from parallelBond's coefficients (the default).
-class BondModel
+class BondModel : public SelectedModel<BondModels>
 {
 public:
-    BondModel(const BondParameters& b = {}) : law_(ParallelBond(b)) {} // NOLINT
-    BondModel(BondModels::Variant law) : law_(std::move(law)) {}       // NOLINT
+    BondModel(const BondParameters& b = {}) : SelectedModel(ParallelBond(b)) {} // NOLINT
+    BondModel(BondModels::Variant law) : SelectedModel(std::move(law)) {}       // NOLINT
 
-    const char* name() const { return modelName(law_); }
-    template <class F> decltype(auto) visit(F&& f) const { return std::visit(f, law_); }
-    std::vector<std::pair<std::string, double>> coefficientList() const
-    {
-        return visit([](const auto& law) { return law.coefficientList(); });
-    }
     // [Pa/m] the stiffnesses per area of a bond between grains of radii ri and rj
     double normalStiffness(double ri, double rj) const
     {
@@ -45,16 +39,6 @@ public:
     {
         return visit([](const auto& law) { return law.meanNormalStrength(); });
     }
-    // Throws InputError naming prefix/<coefficient> if a coefficient is out of range.
-    void validate(const std::string& prefix) const
-    {
-        visit([&](const auto& law) { law.coeffs().validate(prefix); });
-    }
-    // The law's coefficients if it is the given model, else nullptr (the bed file stores them).
-    template <class Law> const Law* as() const { return std::get_if<Law>(&law_); }
-
-private:
-    BondModels::Variant law_;
 };
 
 } // namespace dem

@@ -13,23 +13,16 @@ using ContactModels = ModelTable<LinearSpringDashpot>;
 
 // The selected contact law. Built from a model, or from linearSpringDashpot's coefficients
 // (the default law), so that code setting up an engine by hand stays short.
-class ContactModel
+class ContactModel : public SelectedModel<ContactModels>
 {
 public:
-    ContactModel(const ContactParameters& c = {}) : law_(LinearSpringDashpot(c)) {} // NOLINT
-    ContactModel(ContactModels::Variant law) : law_(std::move(law)) {}              // NOLINT
+    ContactModel(const ContactParameters& c = {})
+        : SelectedModel(LinearSpringDashpot(c)) {}                              // NOLINT
+    ContactModel(ContactModels::Variant law) : SelectedModel(std::move(law)) {} // NOLINT
 
-    const char* name() const { return modelName(law_); }
-    const ContactModels::Variant& variant() const { return law_; }
-    // f(const auto& law): called once with the selected law's concrete type.
-    template <class F> decltype(auto) visit(F&& f) const { return std::visit(f, law_); }
     void setStiffnessScale(double scale)
     {
-        std::visit([scale](auto& law) { law.setStiffnessScale(scale); }, law_);
-    }
-    std::vector<std::pair<std::string, double>> coefficientList() const
-    {
-        return visit([](const auto& law) { return law.coefficientList(); });
+        std::visit([scale](auto& law) { law.setStiffnessScale(scale); }, model_);
     }
     // [N/m] the scaled stiffnesses and the damping ratios of the stable time step
     double normalStiffness() const
@@ -48,9 +41,6 @@ public:
     {
         return visit([](const auto& l) { return l.tangentialDampingRatio(); });
     }
-
-private:
-    ContactModels::Variant law_;
 };
 
 } // namespace dem

@@ -83,4 +83,31 @@ template <class Variant> const char* modelName(const Variant& model)
     return std::visit([](const auto& m) { return std::decay_t<decltype(m)>::typeName; }, model);
 }
 
+// The engine's handle on the selected model of a table: what every model offers, reached with
+// one visit. The handles of each kind (ContactModel, BondModel) add what their loops need.
+template <class Table> class SelectedModel
+{
+public:
+    SelectedModel(typename Table::Variant model) : model_(std::move(model)) {} // NOLINT
+
+    const char* name() const { return modelName(model_); }
+    const typename Table::Variant& variant() const { return model_; }
+    // f(const auto& model): called once with the selected model's concrete type.
+    template <class F> decltype(auto) visit(F&& f) const { return std::visit(f, model_); }
+    std::vector<std::pair<std::string, double>> coefficientList() const
+    {
+        return visit([](const auto& m) { return m.coefficientList(); });
+    }
+    // Throws InputError naming prefix/<coefficient> if a coefficient is out of range.
+    void validate(const std::string& prefix) const
+    {
+        visit([&](const auto& m) { m.coeffs().validate(prefix); });
+    }
+    // The model if it is of type M, else nullptr.
+    template <class M> const M* as() const { return std::get_if<M>(&model_); }
+
+protected:
+    typename Table::Variant model_;
+};
+
 } // namespace dem

@@ -361,7 +361,6 @@ void SolvedWind<D>::attach(dem::Simulation<D>& sim, const dem::BedSummary& bed,
     exchange_ = std::make_unique<GrainFlowExchange<D>>(flow, sim.box(), z0);
     writeFoamFile();
     drag.useFluidVelocity(true);
-    drag_ = &drag;
 }
 
 // The two time steps: N DEM sub-steps per fluid step.

@@ -113,7 +113,6 @@ private:
     RunFigures figures_;         // as summary.json has them
     std::ofstream momentumLog_;  // (the master's)
     Ranks<D>* ranks_ = nullptr;  // set by spinUp
-    dem::WindDrag<D>* drag_ = nullptr;
 
     bool twoWay() const { return s_.coupling.twoWay(); }
     std::string restartFolder() const { return caseDir_ + "/restart"; }
