@@ -56,10 +56,13 @@ set(_openfoamIncludes_turbulence
     transportModels/incompressible/lnInclude
     transportModels/incompressible/singlePhaseTransportModel
     transportModels/twoPhaseMixture/lnInclude)
+# The turbulence models of a continuous phase with a volume fraction (k-epsilon weighted by the
+# fluid fraction), as Debian builds them for its DPMFoam (libDPMTurbulenceModels): the porous bed.
+set(_openfoamIncludes_phaseTurbulence TurbulenceModels/phaseIncompressible/lnInclude)
 
 set(_openfoamComponents
     OpenFOAM fileFormats surfMesh meshTools finiteVolume dynamicMesh lagrangian sampling
-    fvOptions conversion turbulence)
+    fvOptions conversion turbulence phaseTurbulence)
 
 # --- the header tree ----------------------------------------------------------------------------
 # A missing folder, or an lnInclude whose links do not resolve (EXISTS follows symlinks), means
@@ -133,6 +136,8 @@ set(_openfoamLibraries_fvOptions fvOptions)
 set(_openfoamLibraries_conversion conversion)
 set(_openfoamLibraries_turbulence
     turbulenceModels incompressibleTurbulenceModels incompressibleTransportModels)
+
+set(_openfoamLibraries_phaseTurbulence DPMTurbulenceModels)
 
 set(_openfoamLibraryVars "")
 foreach(_component IN LISTS _openfoamComponents)
@@ -220,5 +225,6 @@ _openfoam_add_library(dynamicMesh OpenFOAM::finiteVolume)
 _openfoam_add_library(lagrangian OpenFOAM::meshTools)
 _openfoam_add_library(sampling OpenFOAM::dynamicMesh OpenFOAM::lagrangian)
 _openfoam_add_library(turbulence OpenFOAM::finiteVolume)
+_openfoam_add_library(phaseTurbulence OpenFOAM::turbulence)
 _openfoam_add_library(fvOptions OpenFOAM::sampling)
 _openfoam_add_library(conversion OpenFOAM::finiteVolume)

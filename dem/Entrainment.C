@@ -238,7 +238,8 @@ Vec<D> WindDrag<D>::dragOn(const Law& law, const Turbulence& turbulence, const P
     }
     const double diameter = 2.0 * p.radius[i];
     const double reynolds = diameter * slip.norm() / fluid_.kinematicViscosity;
-    return (p.mass[i] / relaxationTime(p, i) * law.correction(reynolds)) * slip;
+    const double eps = 1.0 - p.solidFraction[i];
+    return (p.mass[i] / relaxationTime(p, i) * law.correction(reynolds, eps)) * slip;
 }
 
 template <int D> Vec<D> WindDrag<D>::totalForce(const Simulation<D>& sim) const
@@ -263,6 +264,11 @@ template <int D> void WindDrag<D>::updateExposure(Simulation<D>& sim)
 {
     auto& p = sim.particles();
     lastUpdate_ = sim.steps();
+    if (!exposureRule_)
+    {
+        p.exposure.resize(p.size(), 0.0); // (the flow's: set by the porous bed's exchange)
+        return;
+    }
     // Owned grains and ghosts: a ghost can hide the edge of an owned grain.
     if (!sim.sleeping().enabled)
     {

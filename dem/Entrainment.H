@@ -101,6 +101,12 @@ public:
     // it does, the drag impulse of every step (force times time step) is summed per grain
     // (particles().dragImpulse), so that the flow can take back exactly what the grains received.
     void useFluidVelocity(bool use) { useFluid_ = use; }
+    // The porous bed (coupling/bed porous): every grain inside the flow feels it, the flow's decay
+    // into the bed doing the shielding. With the rule off, the exposure is not computed: the flow
+    // sets it (particles().exposure 1 inside the mesh, 0 outside), and the drag law gets the fluid
+    // fraction at each grain (particles().solidFraction).
+    void useExposureRule(bool use) { exposureRule_ = use; }
+    bool exposureRule() const { return exposureRule_; }
     static void clearImpulses(Particles<D>& p)
     {
         std::fill(p.dragImpulse.begin(), p.dragImpulse.end(), Vec<D>::Zero());
@@ -115,7 +121,9 @@ public:
     double dragRate(const Particles<D>& p, std::size_t i, double slipSpeed) const
     {
         const double re = 2.0 * p.radius[i] * slipSpeed / fluid_.kinematicViscosity;
-        return std::visit([&](const auto& law) { return p.mass[i] * law.correction(re); }, drag_) /
+        const double eps = 1.0 - p.solidFraction[i];
+        return std::visit([&](const auto& law) { return p.mass[i] * law.correction(re, eps); },
+                          drag_) /
                relaxationTime(p, i);
     }
     // [s] the drag relaxation time of grain i (Stokes, eq. 2).
@@ -136,6 +144,7 @@ private:
     long lastUpdate_ = -1;
     Vec<D> total_ = Vec<D>::Zero();
     bool useFluid_ = false;
+    bool exposureRule_ = true;
     // Sleeping grains (Simulation::sleeping()): the drag of each grain at its last awake step
     // (the one it keeps asleep), the u* it was computed with, and whether the exposure map was
     // made with every grain asleep and none has woken since (then nothing has moved).

@@ -85,6 +85,8 @@ public:
     std::vector<std::uint8_t> entrained; // 1 once the grain has taken off
     std::vector<VecD> fluidVelocity;     // [m/s] coupled modes: the flow at the grain's centre
     std::vector<VecD> dragImpulse;       // [N s] coupled modes: drag impulse since last cleared
+    std::vector<double> solidFraction;   // [-] porous bed: the grains' volume fraction at the
+                                         // grain's centre (0: clear fluid, the default)
 
     // The table of the arrays above: calls visit(array, GrainField) for each, in this order. A new
     // per-grain array is one line here. The bed file's grain record is the saved fields in this
@@ -134,6 +136,7 @@ private:
         visit(p.entrained, F{"entrained", state});
         visit(p.fluidVelocity, F{"fluidVelocity", state});
         visit(p.dragImpulse, F{"dragImpulse", state});
+        visit(p.solidFraction, F{"solidFraction", state});
     }
 };
 

@@ -239,6 +239,16 @@ void writeBedGeometry(const std::string& path, const dem::BedSummary& summary,
         os << "channelTop " << summary.zeroPlane + s.coupling.channelHeight * d
            << "; // coupling/channelHeight above the zero plane\n";
     }
+    if (s.coupling.porous())
+    {
+        // The porous bed's mesh: from a smooth wall coupling/bedDepth d below the surface, with the
+        // fine cells of the bed's block up to 2 d above it.
+        os << "surface    " << summary.surfaceHeight << "; // the bed's surface\n"
+           << "meshBottom " << summary.surfaceHeight - s.coupling.bedDepth * d
+           << "; // coupling/bedDepth below the surface\n"
+           << "bedTop     " << summary.surfaceHeight + 2 * d
+           << "; // the top of the bed's block of fine cells\n";
+    }
     try
     {
         replaceFile(path, os.str());

@@ -16,10 +16,11 @@ target_compile_options(foamReadDict PRIVATE ${ENTRAIN_CXX_WARNINGS})
 # WindFlow (the PIMPLE solver of the wind) and GrainFlowExchange (velocity at the grains, the
 # drag's reaction in the cells) for the coupled modes.
 add_library(foamCoupling CaseSettings.C DemDictionary.C BedSetup.C WindFlow.C GrainFlowExchange.C
-            JsonReader.C)
+            KernelSmoothing.C JsonReader.C)
 target_include_directories(foamCoupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(foamCoupling PUBLIC dem OpenFOAM::OpenFOAM OpenFOAM::finiteVolume
-                      OpenFOAM::meshTools OpenFOAM::fvOptions OpenFOAM::turbulence)
+                      OpenFOAM::meshTools OpenFOAM::fvOptions OpenFOAM::turbulence
+                      OpenFOAM::phaseTurbulence)
 target_compile_options(foamCoupling PRIVATE ${ENTRAIN_CXX_WARNINGS})
 set_target_properties(foamCoupling PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

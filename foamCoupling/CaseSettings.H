@@ -22,7 +22,8 @@
 // optionalSubDict convention); giving a coefficient in both places is an error.
 //   coupling { mode prescribed|oneWay|twoWay; }   the other keys only with oneWay/twoWay:
 //            { interval; spinUpTime; initialFlow logLaw|fields|spinUp; channelHeight;
-//              maxCourant (optional); }
+//              maxCourant (optional); bed wall|porous (optional, wall); bedDepth; kernelWidth; }
+//                                      bedDepth and kernelWidth [d] only with bed porous
 //                                                        DEM steps, s, -, [d] above the zero plane
 //   numerics { stiffnessScale; timeStepFactor; skin; sleeping;                 -, -, [d], on/off
 //              sleepingCoeffs { speed; forceTolerance; checkInterval; quietChecks; } }
@@ -82,6 +83,18 @@ struct CouplingSettings
     // The largest Courant number of the flow a run may start with: the channel's flow ran at
     // 3.1 and diverged at 6 (docs/coupling.md, "The fluid step").
     double maxCourant = 4.0;
+    // bed: wall, the bed as the flow's rough bottom wall at the zero plane (the first generation);
+    // porous, the bed inside the flow (docs/coupling.md, "The porous bed"): the mesh starts at a
+    // smooth wall bedDepth d below the bed's surface, the grains' volume fraction and drag are
+    // spread over the cells by a kernel of width kernelWidth d.
+    enum class Bed
+    {
+        wall,
+        porous
+    } bed = Bed::wall;
+    double bedDepth = 4.0;    // [d] porous: the mesh's bottom below the bed's surface
+    double kernelWidth = 1.0; // [d] porous: the smoothing kernel's width b (its standard deviation)
+    bool porous() const { return bed == Bed::porous; }
     bool coupled() const { return mode != CouplingMode::prescribed; }
     bool twoWay() const { return mode == CouplingMode::twoWay; }
 };

@@ -49,8 +49,8 @@ const Keys bedKeys{"grains",
 const Keys fluidKeys{"density", "kinematicViscosity"};
 const Keys windKeys{"uStar",     "kappa",      "roughness",       "zeroPlaneDepth",
                     "dragModel", "turbulence", "exposureInterval"};
-const Keys couplingKeys{"mode",        "interval",      "spinUpTime",
-                        "initialFlow", "channelHeight", "maxCourant"};
+const Keys couplingKeys{"mode",       "interval", "spinUpTime", "initialFlow", "channelHeight",
+                        "maxCourant", "bed",      "bedDepth",   "kernelWidth"};
 const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin",        "sleeping",
                         "sleepingCoeffs", "slabsAlongZ",    "balanceSlabs"};
 const Keys sleepingKeys{"speed", "forceTolerance", "checkInterval", "quietChecks"};
@@ -663,6 +663,16 @@ CouplingSettings readCouplingSettings(const Foam::dictionary& coupling)
     const Section s(coupling, couplingKeys);
     CouplingSettings c;
     c.mode = couplingModes[s.choice("mode", namesOf(couplingModes))];
+    if (!c.coupled() && coupling.found("bed"))
+    {
+        s.check(
+            [&]
+            {
+                throw dem::InputError(s.qualified("bed"),
+                                      "belongs to the coupled modes (twoWay with a solved flow); "
+                                      "coupling/mode is prescribed");
+            });
+    }
     if (c.coupled())
     {
         c.interval = static_cast<int>(s.integer("interval", 0, 1000000));
@@ -675,12 +685,35 @@ CouplingSettings readCouplingSettings(const Foam::dictionary& coupling)
         {
             c.maxCourant = s.number("maxCourant");
         }
+        // Optional: the bed as the flow's wall (the default) or inside the flow (porous).
+        if (coupling.found("bed"))
+        {
+            c.bed = static_cast<CouplingSettings::Bed>(s.choice("bed", {"wall", "porous"}));
+        }
+        if (c.porous())
+        {
+            c.bedDepth = s.number("bedDepth");
+            c.kernelWidth = s.number("kernelWidth");
+        }
         s.check(
             [&]
             {
                 dem::requireInRange(s.qualified("spinUpTime"), c.spinUpTime, 0.0, HUGE_VAL);
                 dem::requirePositive(s.qualified("channelHeight"), c.channelHeight);
                 dem::requirePositive(s.qualified("maxCourant"), c.maxCourant);
+                if (c.porous() && !c.twoWay())
+                {
+                    throw dem::InputError(s.qualified("bed"),
+                                          "porous needs coupling/mode twoWay (the porous bed is "
+                                          "the grains inside the flow that they slow down; "
+                                          "oneWay's flow does not feel them): got mode " +
+                                              std::string(name(c.mode)));
+                }
+                if (c.porous())
+                {
+                    dem::requirePositive(s.qualified("bedDepth"), c.bedDepth);
+                    dem::requirePositive(s.qualified("kernelWidth"), c.kernelWidth);
+                }
             });
     }
     return c;
@@ -758,6 +791,24 @@ CaseSettings readCaseSettings(const Foam::dictionary& demProperties)
                        "is found, got "
                     << c.numerics.skin;
                 throw dem::InputError("numerics/skin", msg.str());
+            }
+            // The porous bed: the mesh's bottom lies bedDepth d below the bed's surface, inside
+            // the bed, whose surface lies near bed/cutHeight d.
+            if (c.coupling.porous() && c.coupling.bedDepth >= c.bed.cutHeight)
+            {
+                std::ostringstream msg;
+                msg << "must be below the bed's height bed/cutHeight = " << c.bed.cutHeight
+                    << " d (the mesh's bottom lies bedDepth d below the bed's surface, inside the "
+                       "bed), got "
+                    << c.coupling.bedDepth;
+                throw dem::InputError("coupling/bedDepth", msg.str());
+            }
+            if (c.coupling.porous() && c.numerics.sleeping.enabled)
+            {
+                throw dem::InputError("numerics/sleeping",
+                                      "must be off with coupling/bed porous (a sleeping grain "
+                                      "keeps its drag, which the porous bed's flow changes every "
+                                      "step), got on");
             }
             // A coupled run's ranks exchange with the cells of their own slab: the mesh is
             // decomposed into even slabs.

@@ -38,6 +38,41 @@ GrainFlowExchange<D>::GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, 
     }
 }
 
+template <int D>
+GrainFlowExchange<D>::GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, double kernelWidth,
+                                        bool porous)
+    : GrainFlowExchange(flow, box, 0.0)
+{
+    if (porous)
+    {
+        if (!flow.porous())
+        {
+            FatalErrorInFunction << "the porous bed's exchange needs the porous flow"
+                                 << Foam::exit(Foam::FatalError);
+        }
+        kernel_ = std::make_unique<KernelSmoothing>(flow.mesh(), kernelWidth);
+    }
+}
+
+template <int D>
+double GrainFlowExchange<D>::mapSolids(const dem::Particles<D>& p, std::size_t owned)
+{
+    locateAll(p, owned);
+    Foam::scalarField solid(flow_.mesh().nCells(), 0.0);
+    for (std::size_t i = 0; i < owned; ++i)
+    {
+        if (insideMesh(p.position[i]))
+        {
+            solid[cell_[i]] += dem::Particles<D>::sphereMass(p.radius[i], 1.0); // its volume
+        }
+    }
+    kernel_->smooth(solid);
+    Foam::volScalarField& alpha = flow_.fluidFraction();
+    alpha.primitiveFieldRef() = 1.0 - solid;
+    alpha.correctBoundaryConditions();
+    return Foam::gMax(solid);
+}
+
 template <int D> Foam::point GrainFlowExchange<D>::meshPoint(const dem::Vec<D>& x) const
 {
     const dem::Vec<D> w = box_.wrap(x);
@@ -93,6 +128,24 @@ template <int D> void GrainFlowExchange<D>::interpolate(dem::Particles<D>& p, st
     const Foam::interpolationCellPoint<Foam::vector> cellPoint(U);
     const Foam::volVectorField& centres = flow_.mesh().C();
     const double y0 = flow_.bottom();
+    if (porous())
+    {
+        const Foam::scalarField& alpha = flow_.fluidFraction();
+        for (std::size_t i = 0; i < owned; ++i)
+        {
+            const bool inside = insideMesh(p.position[i]);
+            const Foam::vector v = inside
+                                       ? cellPoint.interpolate(meshPoint(p.position[i]), cell_[i])
+                                       : Foam::vector::zero;
+            for (int a = 0; a < D; ++a)
+            {
+                p.fluidVelocity[i][a] = v[a];
+            }
+            p.solidFraction[i] = inside ? 1.0 - alpha[cell_[i]] : 0.0;
+            p.exposure[i] = inside ? 1.0 : 0.0;
+        }
+        return;
+    }
     for (std::size_t i = 0; i < owned; ++i)
     {
         const Foam::label cell = cell_[i];
@@ -153,6 +206,49 @@ MomentumBalance GrainFlowExchange<D>::deposit(const dem::Particles<D>& p, std::s
         }
     }
     flow_.source().correctBoundaryConditions();
+    return b;
+}
+
+template <int D>
+MomentumBalance GrainFlowExchange<D>::spreadPorous(const dem::Particles<D>& p, std::size_t owned,
+                                                   double fluidDensity, double dt,
+                                                   const std::vector<double>& rate)
+{
+    const Foam::label cells = flow_.mesh().nCells();
+    Foam::vectorField impulse(cells, Foam::Zero);
+    Foam::scalarField coefficient(cells, 0.0);
+    MomentumBalance b;
+    cell_.resize(owned, -1);
+    for (std::size_t i = 0; i < owned; ++i)
+    {
+        if (!insideMesh(p.position[i]))
+        {
+            continue; // (no drag: exposure 0)
+        }
+        const Foam::label cell = locate(i, meshPoint(p.position[i]));
+        Foam::vector j = Foam::Zero;
+        for (int a = 0; a < D; ++a)
+        {
+            j[a] = p.dragImpulse[i][a];
+        }
+        impulse[cell] -= j;
+        coefficient[cell] += rate[i];
+        b.grains += j.x();
+        b.magnitude += Foam::mag(j);
+    }
+    kernel_->smooth(impulse);
+    kernel_->smooth(coefficient);
+    // [m/s^2] and [1/s]: per unit volume and fluid density, as the flow's equations are written
+    Foam::vectorField& s = flow_.source().primitiveFieldRef();
+    s = impulse / (fluidDensity * dt);
+    flow_.dragCoefficient().primitiveFieldRef() = coefficient / fluidDensity;
+    const Foam::scalarField& volume = flow_.mesh().V();
+    forAll(s, cell)
+    {
+        b.fluid += s[cell].x() * fluidDensity * volume[cell] * dt;
+    }
+    flow_.source().correctBoundaryConditions();
+    flow_.dragCoefficient().correctBoundaryConditions();
     return b;
 }
 

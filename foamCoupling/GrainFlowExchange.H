@@ -12,9 +12,19 @@
 // are taken out of the cells that hold the grains, as the explicit source
 //     s_c = - sum_{i in c} J_i / (rho_f V_c dt_f)     [m/s^2]
 // so that what the grains gain the fluid loses, to round-off (balance() reports both sums).
+//
+// The porous bed (porous(): coupling/bed porous; docs/coupling.md, "The porous bed"): the mesh
+// reaches into the bed and the flow is the volume-averaged one of WindFlow. Each fluid step,
+// mapSolids spreads the grains' volumes over the cells with the smoothing kernel
+// (KernelSmoothing.H) into the flow's fluid fraction; interpolate gives every grain inside the
+// mesh the cell-point interpolated velocity and the solid fraction of its cell, and marks it
+// exposed (1) or, below the mesh, not (0): no exposure rule, the flow's decay into the bed does the
+// shielding; deposit spreads the impulses and the drag coefficients by the same kernel (both
+// totals exact to round-off).
 #pragma once
 
 #include "Box.H"
+#include "KernelSmoothing.H"
 #include "Particles.H"
 #include "WindFlow.H"
 
@@ -44,6 +54,14 @@ public:
     // z0 [m] the roughness length of the bed wall; box the DEM's periodic box, whose x (and z
     // in 3D) extent must match the mesh's.
     GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, double z0);
+    // The porous bed's exchange, with the kernel width [m]: the flow must be porous.
+    GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, double kernelWidth, bool porous);
+
+    bool porous() const { return kernel_ != nullptr; }
+
+    // Porous bed: the flow's fluid fraction from the volumes of grains 0 .. owned-1 (whose centres
+    // lie in the mesh), by the kernel. Returns the largest solid fraction of a cell (all ranks).
+    double mapSolids(const dem::Particles<D>& p, std::size_t owned);
 
     // Sets the fluid velocity at the centres of grains 0 .. owned-1 (p.fluidVelocity). In a
     // parallel run these are this rank's grains, whose slab is this rank's part of the mesh.
@@ -53,6 +71,19 @@ public:
     // (p.dragImpulse; two-way coupling) and returns this rank's balance of the exchange.
     MomentumBalance deposit(const dem::Particles<D>& p, std::size_t owned, double fluidDensity,
                             double dt);
+    // Porous bed: the same, spread by the kernel, and the flow's drag coefficient K [1/s], the sum
+    // of dragRate(i) [kg/s] of the grains per fluid mass, spread the same way.
+    template <class DragRate>
+    MomentumBalance depositPorous(const dem::Particles<D>& p, std::size_t owned,
+                                  double fluidDensity, double dt, DragRate&& dragRate)
+    {
+        std::vector<double> rate(owned);
+        for (std::size_t i = 0; i < owned; ++i)
+        {
+            rate[i] = dragRate(i);
+        }
+        return spreadPorous(p, owned, fluidDensity, dt, rate);
+    }
 
     // The explicit source's stiffness: the largest, over the cells, of dt sum_i K_i / (rho_f V_c)
     // with K_i = m_i f(Re_i) / T_i the drag coefficient [kg/s] of each grain given by dragRate
@@ -89,7 +120,13 @@ private:
     double midDepth_ = 0; // [m] z of the grains' plane in a 2D case
     Foam::meshSearch search_;
     std::vector<Foam::label> cell_;
-    std::vector<char> wallCell_; // 1 for the cells on the bed wall
+    std::vector<char> wallCell_;              // 1 for the cells on the bed wall
+    std::unique_ptr<KernelSmoothing> kernel_; // (porous bed)
+
+    // The cell of each owned grain inside the mesh, -1 below its bottom (porous bed).
+    bool insideMesh(const dem::Vec<D>& x) const { return x[dem::verticalAxis] >= flow_.bottom(); }
+    MomentumBalance spreadPorous(const dem::Particles<D>& p, std::size_t owned, double fluidDensity,
+                                 double dt, const std::vector<double>& rate);
 
     Foam::point meshPoint(const dem::Vec<D>& x) const;
     Foam::label locate(std::size_t grain, const Foam::point& x);

@@ -9,6 +9,7 @@
 #include "fvc.H"
 #include "fvm.H"
 #include "wallPolyPatch.H"
+#include "zeroGradientFvPatchFields.H"
 
 #include <cmath>
 #include <stdexcept>
@@ -56,7 +57,7 @@ Foam::label findBedPatch(const Foam::fvMesh& mesh)
 
 } // namespace
 
-WindFlow::WindFlow(Foam::Time& runTime)
+WindFlow::WindFlow(Foam::Time& runTime, bool porous)
     : mesh_(Foam::IOobject(Foam::fvMesh::defaultRegion, runTime.timeName(), runTime,
                            Foam::IOobject::MUST_READ)),
       pimple_(mesh_), p_(fieldIo(mesh_, "p"), mesh_), U_(fieldIo(mesh_, "U"), mesh_),
@@ -71,8 +72,33 @@ WindFlow::WindFlow(Foam::Time& runTime)
     Foam::setRefCell(p_, pimple_.dict(), pRefCell_, pRefValue_);
     mesh_.setFluxRequired(p_.name());
     laminarTransport_.reset(new Foam::singlePhaseTransportModel(U_, phi_));
-    turbulence_ = Foam::incompressible::turbulenceModel::New(U_, phi_, *laminarTransport_);
-    turbulence_->validate();
+    if (!porous)
+    {
+        turbulence_ = Foam::incompressible::turbulenceModel::New(U_, phi_, *laminarTransport_);
+    }
+    else
+    {
+        using namespace Foam;
+        alpha_.reset(new volScalarField(
+            IOobject("alpha", runTime.timeName(), mesh_, IOobject::NO_READ, IOobject::AUTO_WRITE),
+            mesh_, dimensionedScalar("one", dimless, 1.0),
+            zeroGradientFvPatchScalarField::typeName));
+        alpha_->oldTime(); // (its old value is kept from now on: d(alpha)/dt)
+        alphaPhi_.reset(new surfaceScalarField(
+            IOobject("alphaPhi", runTime.timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE),
+            fvc::interpolate(*alpha_) * phi_));
+        dragCoefficient_.reset(
+            new volScalarField(IOobject("dragCoefficient", runTime.timeName(), mesh_,
+                                        IOobject::NO_READ, IOobject::NO_WRITE),
+                               mesh_, dimensionedScalar("zero", dimless / dimTime, 0.0),
+                               zeroGradientFvPatchScalarField::typeName));
+        carried_.reset(new volVectorField(IOobject("carriedDrag", runTime.timeName(), mesh_,
+                                                   IOobject::NO_READ, IOobject::NO_WRITE),
+                                          mesh_, dimensionedVector("zero", dimAcceleration, Zero),
+                                          zeroGradientFvPatchVectorField::typeName));
+        phaseTurbulence_ = PhaseTurbulence::New(*alpha_, U_, *alphaPhi_, phi_, *laminarTransport_);
+    }
+    validateTurbulence();
     bedPatch_ = findBedPatch(mesh_);
     const Foam::boundBox& box = mesh_.bounds();
     bottom_ = box.min().y();
@@ -86,7 +112,7 @@ void WindFlow::setBodyForce(double f)
     bodyForce_ = f;
 }
 
-void WindFlow::setLogLaw(double uStar, double kappa, double z0)
+void WindFlow::setLogLaw(double uStar, double kappa, double z0, double zeroPlane)
 {
     const double cMu = 0.09;
     const Foam::volVectorField& centres = mesh_.C();
@@ -97,14 +123,14 @@ void WindFlow::setLogLaw(double uStar, double kappa, double z0)
         Foam::scalarField& values = field.primitiveFieldRef();
         forAll(values, cell)
         {
-            values[cell] = valueAt(centres[cell].y() - bottom_);
+            values[cell] = valueAt(std::max(centres[cell].y() - zeroPlane, 0.0));
         }
     };
     Foam::vectorField& u = U_.primitiveFieldRef();
     forAll(u, cell)
     {
-        const double z = std::max(centres[cell].y() - bottom_, z0 * 1.0001);
-        u[cell] = Foam::vector(uStar / kappa * std::log(z / z0), 0, 0);
+        const double z = centres[cell].y() - zeroPlane;
+        u[cell] = Foam::vector(z > z0 ? uStar / kappa * std::log(z / z0) : 0.0, 0, 0);
     }
     U_.correctBoundaryConditions();
     phi_ = Foam::fvc::flux(U_);
@@ -124,11 +150,38 @@ void WindFlow::setLogLaw(double uStar, double kappa, double z0)
         setProfile([&](double z) { return epsilon(z) / (cMu * k); },
                    registry.lookupObjectRef<Foam::volScalarField>("omega"));
     }
-    turbulence_->validate();
+    validateTurbulence();
+}
+
+void WindFlow::validateTurbulence()
+{
+    if (phaseTurbulence_.valid())
+    {
+        phaseTurbulence_->validate();
+    }
+    else
+    {
+        turbulence_->validate();
+    }
+}
+
+Foam::tmp<Foam::volScalarField> WindFlow::nuEff() const
+{
+    return phaseTurbulence_.valid() ? phaseTurbulence_->nuEff() : turbulence_->nuEff();
+}
+
+double WindFlow::fluidVolume() const
+{
+    return Foam::gSum(alpha_->primitiveField() * mesh_.V().field());
 }
 
 void WindFlow::solve()
 {
+    if (porous())
+    {
+        solvePorous();
+        return;
+    }
     using namespace Foam;
     const dimensionedVector bodyForce("bodyForce", dimAcceleration, vector(bodyForce_, 0, 0));
     while (pimple_.loop())
@@ -192,6 +245,80 @@ void WindFlow::correctPressure(Foam::fvVectorMatrix& UEqn)
     fvOptions_.correct(U_);
 }
 
+// The porous bed's step (WindFlow.H): the fluid fraction weights the time derivative, the
+// convection, the stresses and the body force; the drag's reaction is the explicit source plus the
+// implicit -K (U - U^n).
+void WindFlow::solvePorous()
+{
+    using namespace Foam;
+    const volScalarField& alpha = *alpha_;
+    const volScalarField& K = *dragCoefficient_;
+    volVectorField& carried = *carried_;
+    const volVectorField Un("Un", U_); // the velocity the grains saw during this step
+    const dimensionedVector bodyForce("bodyForce", dimAcceleration, vector(bodyForce_, 0, 0));
+    *alphaPhi_ = fvc::interpolate(alpha) * phi_;
+    while (pimple_.loop())
+    {
+        const surfaceScalarField& alphaPhi = *alphaPhi_;
+        tmp<fvVectorMatrix> tUEqn(fvm::ddt(alpha, U_) + fvm::div(alphaPhi, U_) -
+                                      fvm::Sp(fvc::ddt(alpha) + fvc::div(alphaPhi), U_) +
+                                      phaseTurbulence_->divDevRhoReff(U_) + fvm::Sp(K, U_) ==
+                                  fvOptions_(U_) + alpha * bodyForce + source_ + K * Un);
+        fvVectorMatrix& UEqn = tUEqn.ref();
+        UEqn.relax();
+        fvOptions_.constrain(UEqn);
+        if (pimple_.momentumPredictor())
+        {
+            Foam::solve(UEqn == -fvc::grad(p_));
+            fvOptions_.correct(U_);
+        }
+        while (pimple_.correct())
+        {
+            correctPorousPressure(UEqn);
+        }
+        if (pimple_.turbCorr())
+        {
+            laminarTransport_->correct();
+            phaseTurbulence_->correct();
+        }
+    }
+    carried = K * (U_ - Un); // what the implicit part took beyond the grains' impulses
+}
+
+// The porous bed's pressure correction: continuity of the fluid, d(alpha)/dt + div(alpha phi) = 0,
+// with the face flux phi of H/A corrected by the pressure gradient.
+void WindFlow::correctPorousPressure(Foam::fvVectorMatrix& UEqn)
+{
+    using namespace Foam;
+    const volScalarField& alpha = *alpha_;
+    const surfaceScalarField alphaf(fvc::interpolate(alpha));
+    const volScalarField rAU(1.0 / UEqn.A());
+    const surfaceScalarField rAUf(fvc::interpolate(rAU));
+    volVectorField HbyA(constrainHbyA(rAU * UEqn.H(), U_, p_));
+    surfaceScalarField phiHbyA("phiHbyA", fvc::flux(HbyA) + alphaf * rAUf * fvc::ddtCorr(U_, phi_));
+    if (p_.needReference())
+    {
+        adjustPhi(phiHbyA, U_, p_);
+    }
+    constrainPressure(p_, U_, phiHbyA, rAUf);
+    while (pimple_.correctNonOrthogonal())
+    {
+        fvScalarMatrix pEqn(fvm::laplacian(alphaf * rAUf, p_) ==
+                            fvc::ddt(alpha) + fvc::div(alphaf * phiHbyA));
+        pEqn.setReference(pRefCell_, pRefValue_);
+        pEqn.solve(mesh_.solver(p_.select(pimple_.finalInnerIter())));
+        if (pimple_.finalNonOrthogonalIter())
+        {
+            phi_ = phiHbyA - pEqn.flux() / alphaf;
+        }
+    }
+    *alphaPhi_ = alphaf * phi_;
+    p_.relax();
+    U_ = HbyA - rAU * fvc::grad(p_);
+    U_.correctBoundaryConditions();
+    fvOptions_.correct(U_);
+}
+
 double WindFlow::courantNumber() const
 {
     // Half the sum of |face flux| over a cell, per cell volume, times the step.
@@ -204,7 +331,7 @@ double WindFlow::bedShearStress() const
 {
     using namespace Foam;
     const fvPatch& patch = bed();
-    const tmp<volScalarField> tnuEff = turbulence_->nuEff();
+    const tmp<volScalarField> tnuEff = nuEff();
     const scalarField& nuEff = tnuEff().boundaryField()[bedPatch_];
     const vectorField snGradU(U_.boundaryField()[bedPatch_].snGrad());
     const scalarField& area = patch.magSf();

@@ -9,8 +9,26 @@
 // with f = u*^2/h x the streamwise body force that drives the channel (the bed shear stress is
 // then rho u*^2 in equilibrium) and s [m/s^2] the explicit momentum source the caller sets (the
 // reaction of the grains' drag in two-way coupling).
+//
+// The porous bed (porous = true; docs/coupling.md, "The porous bed") solves the volume-averaged
+// equations of a fluid of fraction alpha (alpha, set by the caller from the grains) in the
+// form of Anderson & Jackson's model B, in which the fluid keeps the whole pressure gradient and
+// the grains receive the whole fluid force (their drag law gives it):
+//     d(alpha)/dt + div(alpha U) = 0
+//     d(alpha U)/dt + div(alpha phi U) - div(alpha nuEff dev2(grad U)) = -grad p + alpha f + s
+//                                                                       - K (U - U^n)
+// with k-epsilon weighted by alpha (OpenFOAM's PhaseIncompressibleTurbulenceModel, as Debian builds
+// it for DPMFoam; no canopy sources). s is minus the grains' drag impulses of the step (explicit).
+// K [1/s] is the grains' drag coefficient per unit volume and fluid density (dragCoefficient(), set
+// by the caller): the implicit -K (U - U^n), U^n the velocity the grains saw during the step, makes
+// the reaction as stable as a fully implicit drag at any cell size (the cell's velocity relaxes by
+// 1/(1 + K dt) per step). It takes momentum beyond the grains' impulses, K (U - U^n) per unit
+// volume and density (carried(), after each step): zero in a steady flow, and, summed over the
+// steps of a run, K (U_end - U_start): bounded by the bed cells' own change, not growing with time.
+// (Giving it back the next step would make the sum exact but the scheme ring at large K dt.)
 #pragma once
 
+#include "PhaseIncompressibleTurbulenceModel.H"
 #include "autoPtr.H"
 #include "fvMesh.H"
 #include "fvOptions.H"
@@ -26,8 +44,9 @@ namespace entrain
 class WindFlow
 {
 public:
-    // Reads the mesh and fields of runTime's current time.
-    explicit WindFlow(Foam::Time& runTime);
+    // Reads the mesh and fields of runTime's current time. porous: the volume-averaged equations
+    // of the porous bed (above).
+    explicit WindFlow(Foam::Time& runTime, bool porous = false);
     ~WindFlow();
     WindFlow(const WindFlow&) = delete;
     WindFlow& operator=(const WindFlow&) = delete;
@@ -37,6 +56,17 @@ public:
     const Foam::volVectorField& U() const { return U_; }
     // [m/s^2] the explicit source s, zero until set; the caller fills its internal field.
     Foam::volVectorField& source() { return source_; }
+
+    // The porous bed (porous() only): the fluid fraction alpha and the drag coefficient K [1/s]
+    // that the caller sets before each step; after it, the momentum per unit volume, density and
+    // time that the implicit part took beyond the grains' impulses, K (U - U^n) [m/s^2] per cell.
+    bool porous() const { return alpha_.valid(); }
+    Foam::volScalarField& fluidFraction() { return *alpha_; }
+    const Foam::volScalarField& fluidFraction() const { return *alpha_; }
+    Foam::volScalarField& dragCoefficient() { return *dragCoefficient_; }
+    const Foam::volVectorField& carried() const { return *carried_; }
+    // [m^3] the fluid's volume, sum of alpha V over the cells (all ranks)
+    double fluidVolume() const;
 
     // The bottom wall (the bed, at the zero plane) and the channel's extent.
     const Foam::fvPatch& bed() const { return mesh_.boundary()[bedPatch_]; }
@@ -51,7 +81,10 @@ public:
     // Sets U and the turbulence fields to the log law over the bed, u*/kappa ln((y-y0)/z0) with
     // k = u*^2/sqrt(Cmu), epsilon = u*^3/(kappa (y-y0+z0)), omega = epsilon/(Cmu k), nut from
     // them: the equilibrium of a rough wall, which makes the spin-up short.
-    void setLogLaw(double uStar, double kappa, double z0);
+    // zeroPlane [m]: y0 of the law, the bottom wall unless given (the porous bed's is inside it;
+    // the air below it starts still).
+    void setLogLaw(double uStar, double kappa, double z0, double zeroPlane);
+    void setLogLaw(double uStar, double kappa, double z0) { setLogLaw(uStar, kappa, z0, bottom_); }
 
     // Advances one time step (the caller has advanced runTime) with nOuterCorrectors PIMPLE
     // iterations of momentum predictor, pressure correctors and turbulence update.
@@ -82,12 +115,24 @@ private:
     Foam::scalar pRefValue_ = 0;
     Foam::autoPtr<Foam::singlePhaseTransportModel> laminarTransport_;
     Foam::autoPtr<Foam::incompressible::turbulenceModel> turbulence_;
+    // The porous bed's fields and turbulence model (null for the wall bed).
+    Foam::autoPtr<Foam::volScalarField> alpha_;
+    Foam::autoPtr<Foam::surfaceScalarField> alphaPhi_;
+    Foam::autoPtr<Foam::volScalarField> dragCoefficient_;
+    Foam::autoPtr<Foam::volVectorField> carried_;
+    using PhaseTurbulence =
+        Foam::PhaseIncompressibleTurbulenceModel<Foam::singlePhaseTransportModel>;
+    Foam::autoPtr<PhaseTurbulence> phaseTurbulence_;
     Foam::fv::options& fvOptions_;
     Foam::label bedPatch_ = -1;
     double bottom_ = 0, top_ = 0;
     double bodyForce_ = 0;
 
     void correctPressure(Foam::fvVectorMatrix& UEqn);
+    void solvePorous();
+    void correctPorousPressure(Foam::fvVectorMatrix& UEqn);
+    Foam::tmp<Foam::volScalarField> nuEff() const;
+    void validateTurbulence();
 };
 
 } // namespace entrain

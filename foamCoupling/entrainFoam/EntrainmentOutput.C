@@ -117,6 +117,16 @@ void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEven
           << "  \"wallTimeFluid\": " << jsonNumber(f.wallTimeFluid) << ",\n"
           << "  \"wallTimeExchange\": " << jsonNumber(f.wallTimeExchange);
     }
+    if (f.porousBed)
+    {
+        s << ",\n"
+          << "  \"couplingBed\": \"porous\",\n"
+          << "  \"grainShearRatio\": " << jsonNumber(f.grainShearRatio) << ",\n"
+          << "  \"largestSolidFraction\": " << jsonNumber(f.largestSolidFraction) << ",\n"
+          << "  \"implicitCarriedMax\": " << jsonNumber(f.implicitCarriedMax) << ",\n"
+          << "  \"roughnessLength\": " << jsonNumber(f.roughnessLength) << ",\n"
+          << "  \"displacementHeight\": " << jsonNumber(f.displacementHeight);
+    }
     s << "\n}\n";
     replaceFile(path, s.str());
 }

@@ -332,12 +332,24 @@ void SolvedWind<D>::attach(dem::Simulation<D>& sim, const dem::BedSummary& bed,
     restart_ = restart;
     requireMesh(runTime_);
     warnOfFvOptions(runTime_);
-    flow_ = std::make_unique<WindFlow>(runTime_);
+    flow_ = std::make_unique<WindFlow>(runTime_, porous());
     WindFlow& flow = *flow_;
     requireMatchingSlabs<D>(flow, sim.box(), s_.numerics.slabsAlongZ);
     const double d = s_.particles.diameter;
+    const double porousBottom = bed.surfaceHeight - s_.coupling.bedDepth * d;
+    if (porous() && !restart && std::abs(flow.bottom() - porousBottom) > 1e-3 * d)
+    {
+        std::ostringstream msg;
+        msg << "the mesh's bottom is at y = " << flow.bottom() << " m but coupling/bed porous "
+            << "needs it coupling/bedDepth = " << s_.coupling.bedDepth
+            << " d below the bed's surface (" << bed.surfaceHeight
+            << " m, constant/bedSummary.json), at y = " << porousBottom
+            << " m: make the mesh again with blockMesh after createBed (system/blockMeshDict "
+               "reads meshBottom from constant/bedGeometry)";
+        throw dem::BedFileError(caseDir_ + "/constant/polyMesh", msg.str());
+    }
     // (A restart's bed has moved since; its zero plane is the start's, restored from its state.)
-    if (!restart && std::abs(flow.bottom() - bed.zeroPlane) > 1e-3 * d)
+    if (!porous() && !restart && std::abs(flow.bottom() - bed.zeroPlane) > 1e-3 * d)
     {
         std::ostringstream msg;
         msg << "the mesh's bed wall is at y = " << flow.bottom() << " m but the bed's zero plane "
@@ -352,15 +364,21 @@ void SolvedWind<D>::attach(dem::Simulation<D>& sim, const dem::BedSummary& bed,
     // The flow's start (a restart's flow is the one written with its state).
     if (!restart && s_.coupling.initialFlow == CouplingSettings::InitialFlow::logLaw)
     {
-        flow.setLogLaw(uStar, s_.wind.kappa, z0);
+        // (porous: over the bed's zero plane, still air below it)
+        flow.setLogLaw(uStar, s_.wind.kappa, z0, porous() ? bed.zeroPlane : flow.bottom());
     }
     else if (!restart && s_.coupling.initialFlow == CouplingSettings::InitialFlow::spinUp)
     {
         loadSpinUp();
     }
-    exchange_ = std::make_unique<GrainFlowExchange<D>>(flow, sim.box(), z0);
+    exchange_ = porous() ? std::make_unique<GrainFlowExchange<D>>(flow, sim.box(),
+                                                                  s_.coupling.kernelWidth * d, true)
+                         : std::make_unique<GrainFlowExchange<D>>(flow, sim.box(), z0);
     writeFoamFile();
     drag.useFluidVelocity(true);
+    drag.useExposureRule(!porous());
+    drag_ = &drag;
+    surface_ = bed.surfaceHeight;
 }
 
 // The two time steps: N DEM sub-steps per fluid step.
@@ -418,11 +436,32 @@ void SolvedWind<D>::exchangeMomentum(dem::Simulation<D>& sim, const char* phase,
     Ranks<D>& ranks = *ranks_;
     MomentumBalance b = exchangeClock_.time(
         [&]
-        { return exchange_->deposit(sim.particles(), sim.ownedGrains(), s_.fluid.density, dt); });
+        {
+            if (porous())
+            {
+                const auto& p = sim.particles();
+                const dem::WindDrag<D>& drag = *drag_;
+                return exchange_->depositPorous(
+                    p, sim.ownedGrains(), s_.fluid.density, dt,
+                    [&](std::size_t i)
+                    {
+                        return dem::WindDrag<D>::feelsWind(p, i)
+                                   ? drag.dragRate(p, i,
+                                                   (p.fluidVelocity[i] - p.velocity[i]).norm())
+                                   : 0.0;
+                    });
+            }
+            return exchange_->deposit(sim.particles(), sim.ownedGrains(), s_.fluid.density, dt);
+        });
     b.grains = ranks.sum(b.grains);
     b.fluid = ranks.sum(b.fluid);
     b.magnitude = ranks.sum(b.magnitude);
     worstImbalance_ = std::max(worstImbalance_, b.relativeError());
+    if (porous())
+    {
+        pending_ = b; // (logged after the flow's step, with what its implicit part took)
+        return;
+    }
     const double shear = flow_->bedShearStress(); // (collective)
     if (ranks.master())
     {
@@ -430,6 +469,141 @@ void SolvedWind<D>::exchangeMomentum(dem::Simulation<D>& sim, const char* phase,
         momentumLog_ << runTime_.value() << ',' << phase << ',' << b.grains << ',' << b.fluid << ','
                      << b.relativeError() << ',' << shear / (uStar * uStar) << std::endl;
     }
+}
+
+// The porous bed's row of momentum.csv, after the flow's step: the grains' impulses and the
+// explicit source (equal to round-off: relativeError), the fluid's loss including what the
+// implicit part took beyond them (implicitCarried [N s]: zero in a steady flow, and its running sum
+// is bounded by the bed cells' change of velocity; WindFlow.H).
+template <int D>
+void SolvedWind<D>::logMomentum(const char* phase, const MomentumBalance& b, double carried)
+{
+    const double fluid = b.fluid - carried;
+    carried_ += carried; // (the running sum)
+    if (b.magnitude > 0)
+    {
+        worstCarried_ = std::max(worstCarried_, std::abs(carried) / b.magnitude);
+    }
+    const double shear = flow_->bedShearStress(); // (collective)
+    if (ranks_->master())
+    {
+        const double uStar = s_.wind.uStar;
+        momentumLog_ << runTime_.value() << ',' << phase << ',' << b.grains << ',' << fluid << ','
+                     << b.relativeError() << ',' << shear / (uStar * uStar) << ',' << carried
+                     << std::endl;
+    }
+}
+
+template <int D> double SolvedWind<D>::carriedMomentum(double dt) const
+{
+    const Foam::vectorField& c = flow_->carried().primitiveField();
+    const Foam::scalarField& volume = flow_->mesh().V();
+    double sum = 0.0;
+    forAll(c, cell)
+    {
+        sum += c[cell].x() * volume[cell];
+    }
+    return Foam::returnReduce(sum, Foam::sumOp<Foam::scalar>()) * s_.fluid.density * dt;
+}
+
+// The plan-averaged streamwise velocity against height (fluid-weighted, sum alpha U V / sum alpha V
+// over each level of cells; the shipped meshes are structured, so a level is one row of cell
+// centres), with the fluid fraction, and the log law u*/kappa ln((y - y0)/z0) fitted to it with the
+// run's u* over 5-50 d above the surface: y = z0 exp(kappa U / u*) + y0 is a straight line in
+// exp(kappa U / u*), whose slope is z0 and intercept y0 (least squares, with its R^2).
+template <int D> void SolvedWind<D>::writeProfile()
+{
+    const WindFlow& flow = *flow_;
+    const Foam::fvMesh& mesh = flow.mesh();
+    const double d = s_.particles.diameter;
+    // The levels: cell-centre heights rounded to 1e-3 d, the same on every rank (slabs along x).
+    std::vector<double> levels;
+    for (const Foam::point& c : mesh.C().primitiveField())
+    {
+        levels.push_back(std::round(c.y() / (1e-3 * d)) * 1e-3 * d);
+    }
+    std::sort(levels.begin(), levels.end());
+    levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+    const Foam::label n = static_cast<Foam::label>(levels.size());
+    Foam::scalarList u(n, 0.0), alphaV(n, 0.0), volume(n, 0.0);
+    const Foam::scalarField& alpha = flow.fluidFraction().primitiveField();
+    forAll(mesh.C(), cell)
+    {
+        const double y = std::round(mesh.C()[cell].y() / (1e-3 * d)) * 1e-3 * d;
+        const auto k = std::lower_bound(levels.begin(), levels.end(), y) - levels.begin();
+        const double v = mesh.V()[cell];
+        u[k] += alpha[cell] * flow.U()[cell].x() * v;
+        alphaV[k] += alpha[cell] * v;
+        volume[k] += v;
+    }
+    Foam::Pstream::listCombineGather(u, Foam::plusEqOp<Foam::scalar>());
+    Foam::Pstream::listCombineGather(alphaV, Foam::plusEqOp<Foam::scalar>());
+    Foam::Pstream::listCombineGather(volume, Foam::plusEqOp<Foam::scalar>());
+    Foam::Pstream::listCombineScatter(u);
+    Foam::Pstream::listCombineScatter(alphaV);
+    Foam::Pstream::listCombineScatter(volume);
+    const double uStar = s_.wind.uStar, kappa = s_.wind.kappa;
+    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+    int points = 0;
+    std::ostringstream csv;
+    csv << std::setprecision(10) << "height,heightAboveSurface,velocity,fluidFraction\n";
+    for (Foam::label k = 0; k < n; ++k)
+    {
+        const double mean = alphaV[k] > 0 ? u[k] / alphaV[k] : 0.0;
+        csv << levels[k] << ',' << (levels[k] - surface_) / d << ',' << mean << ','
+            << alphaV[k] / volume[k] << '\n';
+        const double above = (levels[k] - surface_) / d;
+        if (above >= 5.0 && above <= 50.0)
+        {
+            const double x = std::exp(kappa * mean / uStar), y = levels[k];
+            sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y;
+            ++points;
+        }
+    }
+    if (points >= 3)
+    {
+        const double cov = sxy - sx * sy / points, varX = sxx - sx * sx / points,
+                     varY = syy - sy * sy / points;
+        fittedZ0_ = cov / varX;
+        fittedZeroPlane_ = (sy - fittedZ0_ * sx) / points;
+        fitQuality_ = cov * cov / (varX * varY);
+    }
+    if (Foam::Pstream::master())
+    {
+        Foam::mkDir(caseDir_ + "/postProcessing/profile");
+        replaceFile(caseDir_ + "/postProcessing/profile/profile.csv", csv.str());
+        std::ostringstream json;
+        json << std::setprecision(10) << "{\n  \"uStar\": " << uStar
+             << ",\n  \"surfaceHeight\": " << surface_ << ",\n  \"roughnessLength\": " << fittedZ0_
+             << ",\n  \"displacementHeight\": " << fittedZeroPlane_
+             << ",\n  \"zeroPlaneDepth\": " << (surface_ - fittedZeroPlane_) / d
+             << ",\n  \"fitRange\": [5, 50],\n  \"fitPoints\": " << points
+             << ",\n  \"rSquared\": " << fitQuality_ << "\n}\n";
+        replaceFile(caseDir_ + "/postProcessing/profile/profile.json", json.str());
+    }
+    Foam::Info << "Profile over the porous bed (postProcessing/profile/): log law over 5-50 d with "
+               << points << " levels, z0 = " << format(fittedZ0_ / d, 4).c_str()
+               << " d, zero plane " << format((surface_ - fittedZeroPlane_) / d, 4).c_str()
+               << " d below the surface, R^2 = " << format(fitQuality_, 5).c_str() << Foam::endl;
+}
+
+// The porous bed: the solids mapped from the grains, and the body force that makes the wall and the
+// grains carry rho u*^2 A, f = u*^2 A / (sum of alpha V).
+template <int D> void SolvedWind<D>::drivePorousFlow(dem::Simulation<D>& sim, const Ranks<D>& ranks)
+{
+    (void)ranks;
+    largestSolidFraction_ = exchange_->mapSolids(sim.particles(), sim.ownedGrains());
+    WindFlow& flow = *flow_;
+    const double area = Foam::gSum(flow.bed().magSf());
+    const double uStar = s_.wind.uStar;
+    flow.setBodyForce(uStar * uStar * area / flow.fluidVolume());
+    Foam::Info << "Porous bed: the mesh from y = " << format(flow.bottom()).c_str()
+               << " m (coupling/bedDepth " << s_.coupling.bedDepth << " d below the surface), "
+               << "kernel width " << s_.coupling.kernelWidth << " d, largest solid fraction of a "
+               << "cell " << format(largestSolidFraction_, 3).c_str() << ", fluid volume "
+               << format(flow.fluidVolume() / (area * flow.height()), 4).c_str()
+               << " of the mesh's, body force " << format(flow.bodyForce()).c_str() << " m/s^2"
+               << Foam::endl;
 }
 
 // Spin-up: the grains are held; in twoWay their drag acts on the flow already.
@@ -450,8 +624,13 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
     {
         Foam::mkDir(caseDir_ + "/postProcessing/entrainment");
         momentumLog_.open(momentumPath);
-        momentumLog_ << "flowTime,phase,grainImpulse,fluidMomentum,relativeError,bedShearRatio\n"
-                     << momentumKept << std::setprecision(6);
+        momentumLog_ << "flowTime,phase,grainImpulse,fluidMomentum,relativeError,bedShearRatio"
+                     << (porous() ? ",implicitCarried\n" : "\n") << momentumKept
+                     << std::setprecision(6);
+    }
+    if (porous())
+    {
+        drivePorousFlow(sim, ranks);
     }
     const double uStar = s_.wind.uStar;
     const long spinUpSteps = restart ? 0 : std::lround(s_.coupling.spinUpTime / fluidStep_);
@@ -472,6 +651,10 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
             exchangeMomentum(sim, "spinUp", demStep_); // impulses of one DEM step: the force
         }
         fluidClock_.time([&] { flow_->solve(); });
+        if (porous())
+        {
+            logMomentum("spinUp", pending_, carriedMomentum(demStep_));
+        }
         runTime_.write();
         if (ranks.any(Clock::now() - lastReport > std::chrono::seconds(10)) || k + 1 == spinUpSteps)
         {
@@ -486,6 +669,16 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
         releaseTime_ = runTime_.value();
     }
     shearAtRelease_ = flow_->bedShearStress() / (uStar * uStar);
+    if (porous() && spinUpSteps > 0)
+    {
+        // (the last spin-up step's impulses are one DEM step of the held grains' drag)
+        const double area = Foam::gSum(flow_->bed().magSf());
+        grainShear_ = pending_.grains / demStep_ / (s_.fluid.density * uStar * uStar * area);
+    }
+    if (porous())
+    {
+        writeProfile();
+    }
     const bool reuse = s_.coupling.initialFlow == CouplingSettings::InitialFlow::spinUp;
     if (!reuse && spinUpSteps > 0)
     {
@@ -504,7 +697,14 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
              << " s (bed shear stress / u*^2 = " << format(shearAtRelease_, 4).c_str() << ")"
              << endl;
     }
-    if (twoWay() && !restart) // (at the release; a restart must not disturb the exposure)
+    if (porous() && !restart)
+    {
+        Info << "Porous bed at the release: the wall carries " << format(shearAtRelease_, 4).c_str()
+             << " and the grains " << format(grainShear_, 4).c_str() << " of rho u*^2 A" << endl;
+    }
+    // (at the release; a restart must not disturb the exposure; the porous bed's drag is
+    // semi-implicit, stable at any stiffness)
+    if (twoWay() && !porous() && !restart)
     {
         checkExplicitReaction(sim, ranks, drag);
     }
@@ -514,7 +714,15 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
 template <int D> void SolvedWind<D>::beforeSteps(dem::Simulation<D>& sim, dem::WindDrag<D>& drag)
 {
     ++runTime_;
-    exchangeClock_.time([&] { exchange_->interpolate(sim.particles(), sim.ownedGrains()); });
+    exchangeClock_.time(
+        [&]
+        {
+            if (porous())
+            {
+                exchange_->mapSolids(sim.particles(), sim.ownedGrains());
+            }
+            exchange_->interpolate(sim.particles(), sim.ownedGrains());
+        });
     drag.clearImpulses(sim.particles());
     demStart_ = Clock::now();
 }
@@ -524,6 +732,10 @@ template <int D> void SolvedWind<D>::afterSteps(dem::Simulation<D>& sim, Ranks<D
     demSeconds_ += secondsSince(demStart_);
     exchangeMomentum(sim, "release", fluidStep_);
     fluidClock_.time([&] { flow_->solve(); });
+    if (porous())
+    {
+        logMomentum("release", pending_, carriedMomentum(fluidStep_));
+    }
     runTime_.write();
 }
 
@@ -571,6 +783,12 @@ template <int D> void SolvedWind<D>::addFigures(RunFigures& f, const Ranks<D>& r
     f.wallTimeDem = ranks.max(demSeconds_);
     f.wallTimeFluid = ranks.max(fluidClock_.seconds());
     f.wallTimeExchange = ranks.max(exchangeClock_.seconds());
+    f.porousBed = porous();
+    f.grainShearRatio = grainShear_;
+    f.largestSolidFraction = largestSolidFraction_;
+    f.implicitCarriedMax = worstCarried_;
+    f.roughnessLength = fittedZ0_;
+    f.displacementHeight = fittedZeroPlane_;
     figures_ = f;
 }
 

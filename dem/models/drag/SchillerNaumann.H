@@ -23,8 +23,13 @@ public:
     static std::vector<std::string> keys() { return {}; }
     std::vector<std::pair<std::string, double>> coefficientList() const { return {}; }
 
-    // [-] the drag over Stokes drag at grain Reynolds number re
-    double correction(double re) const { return drag::schillerNaumann(re); }
+    // [-] the drag over Stokes drag at grain Reynolds number re (of the slip, d |u_f - u_p| / nu);
+    // an isolated grain's law: the fluid fraction around the grain does not enter.
+    double correction(double re, double fluidFraction = 1.0) const
+    {
+        (void)fluidFraction;
+        return drag::schillerNaumann(re);
+    }
 };
 
 } // namespace dem
