@@ -508,9 +508,9 @@ template <int D> double SolvedWind<D>::carriedMomentum(double dt) const
 
 // The plan-averaged streamwise velocity against height (fluid-weighted, sum alpha U V / sum alpha V
 // over each level of cells; the shipped meshes are structured, so a level is one row of cell
-// centres), with the fluid fraction, and the log law u*/kappa ln((y - y0)/z0) fitted to it with the
-// run's u* over 5-50 d above the surface: y = z0 exp(kappa U / u*) + y0 is a straight line in
-// exp(kappa U / u*), whose slope is z0 and intercept y0 (least squares, with its R^2).
+// centres), with the fluid fraction, and the log law u*_fit/kappa ln((y - y0)/z0) fitted to it over
+// 5-50 d above the surface: u*_fit, z0 and the zero plane y0 (least squares, with its R^2). In the
+// channel the stress falls linearly with height, so u*_fit comes out below the run's u*.
 template <int D> void SolvedWind<D>::writeProfile()
 {
     const WindFlow& flow = *flow_;
@@ -543,30 +543,48 @@ template <int D> void SolvedWind<D>::writeProfile()
     Foam::Pstream::listCombineScatter(alphaV);
     Foam::Pstream::listCombineScatter(volume);
     const double uStar = s_.wind.uStar, kappa = s_.wind.kappa;
-    double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-    int points = 0;
     std::ostringstream csv;
     csv << std::setprecision(10) << "height,heightAboveSurface,velocity,fluidFraction\n";
+    std::vector<double> fitY, fitU;
     for (Foam::label k = 0; k < n; ++k)
     {
         const double mean = alphaV[k] > 0 ? u[k] / alphaV[k] : 0.0;
-        csv << levels[k] << ',' << (levels[k] - surface_) / d << ',' << mean << ','
-            << alphaV[k] / volume[k] << '\n';
         const double above = (levels[k] - surface_) / d;
+        csv << levels[k] << ',' << above << ',' << mean << ',' << alphaV[k] / volume[k] << '\n';
         if (above >= 5.0 && above <= 50.0)
         {
-            const double x = std::exp(kappa * mean / uStar), y = levels[k];
-            sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y;
-            ++points;
+            fitY.push_back(levels[k]);
+            fitU.push_back(mean);
         }
     }
-    if (points >= 3)
+    // U = u*_fit/kappa ln((y - y0)/z0): for each trial zero plane y0 (surface - 20 d .. surface +
+    // 1 d, steps of d/100) a straight line of U against ln(y - y0); the y0 of the best R^2 wins
+    // (profile.json says when it lies on the range's edge: no log law of that form fits better).
+    const int points = static_cast<int>(fitY.size());
+    fitQuality_ = 0.0;
+    const int trials = 2100;
+    int best = -1;
+    for (int t = 0; t <= trials && points >= 3; ++t)
     {
+        const double y0 = surface_ - 20.0 * d + t * 0.01 * d;
+        double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+        for (int k = 0; k < points; ++k)
+        {
+            const double x = std::log(fitY[k] - y0), y = fitU[k];
+            sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y;
+        }
         const double cov = sxy - sx * sy / points, varX = sxx - sx * sx / points,
                      varY = syy - sy * sy / points;
-        fittedZ0_ = cov / varX;
-        fittedZeroPlane_ = (sy - fittedZ0_ * sx) / points;
-        fitQuality_ = cov * cov / (varX * varY);
+        const double r2 = cov * cov / (varX * varY);
+        if (r2 > fitQuality_ && cov > 0)
+        {
+            const double slope = cov / varX, intercept = (sy - slope * sx) / points;
+            fitQuality_ = r2;
+            best = t;
+            fittedZeroPlane_ = y0;
+            fittedUStar_ = kappa * slope;
+            fittedZ0_ = std::exp(-intercept / slope);
+        }
     }
     if (Foam::Pstream::master())
     {
@@ -577,6 +595,9 @@ template <int D> void SolvedWind<D>::writeProfile()
              << ",\n  \"surfaceHeight\": " << surface_ << ",\n  \"roughnessLength\": " << fittedZ0_
              << ",\n  \"displacementHeight\": " << fittedZeroPlane_
              << ",\n  \"zeroPlaneDepth\": " << (surface_ - fittedZeroPlane_) / d
+             << ",\n  \"zeroPlaneOnRangeEdge\": "
+             << (best == 0 || best == trials ? "true" : "false")
+             << ",\n  \"fittedUStar\": " << fittedUStar_ << ",\n  \"diameter\": " << d
              << ",\n  \"fitRange\": [5, 50],\n  \"fitPoints\": " << points
              << ",\n  \"rSquared\": " << fitQuality_ << "\n}\n";
         replaceFile(caseDir_ + "/postProcessing/profile/profile.json", json.str());
@@ -584,7 +605,8 @@ template <int D> void SolvedWind<D>::writeProfile()
     Foam::Info << "Profile over the porous bed (postProcessing/profile/): log law over 5-50 d with "
                << points << " levels, z0 = " << format(fittedZ0_ / d, 4).c_str()
                << " d, zero plane " << format((surface_ - fittedZeroPlane_) / d, 4).c_str()
-               << " d below the surface, R^2 = " << format(fitQuality_, 5).c_str() << Foam::endl;
+               << " d below the surface, u* " << format(fittedUStar_ / uStar, 4).c_str()
+               << " of the run's, R^2 = " << format(fitQuality_, 5).c_str() << Foam::endl;
 }
 
 // The porous bed: the solids mapped from the grains, and the body force that makes the wall and the

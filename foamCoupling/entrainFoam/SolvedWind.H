@@ -132,7 +132,7 @@ private:
     double carriedMomentum(double dt) const;
     double grainShear_ = 0.0; // porous: summed streamwise drag / (rho u*^2 A) at the release
     // The porous bed's profile at the release: the fitted log law's z0 [m], zero plane [m], R^2.
-    double fittedZ0_ = 0.0, fittedZeroPlane_ = 0.0, fitQuality_ = 0.0;
+    double fittedZ0_ = 0.0, fittedZeroPlane_ = 0.0, fitQuality_ = 0.0, fittedUStar_ = 0.0;
     double surface_ = 0.0; // [m] the bed's surface
     // postProcessing/profile/profile.csv (height, plan-averaged U and fluid fraction) and the log
     // law fitted to it over 5-50 d above the surface.

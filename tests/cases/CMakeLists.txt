@@ -45,3 +45,9 @@ set_tests_properties(case.studies.dictionaries PROPERTIES LABELS case)
 add_test(NAME case.crustStrength.smoke
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCrustStrengthSmoke ${CMAKE_SOURCE_DIR})
 set_tests_properties(case.crustStrength.smoke PROPERTIES LABELS case TIMEOUT 600)
+# The porous bed (coupling/bed porous): the stress partition, the kernel's exact totals, the log
+# profile above the bed and its fitted z0; and its bad inputs.
+add_test(NAME case.porousBed.partition COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testPorousBed ${CMAKE_SOURCE_DIR})
+set_tests_properties(case.porousBed.partition PROPERTIES LABELS case TIMEOUT 600)
+add_test(NAME case.porousBed.errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testPorousBed ${CMAKE_SOURCE_DIR} errors)
+set_tests_properties(case.porousBed.errors PROPERTIES LABELS case TIMEOUT 300)

@@ -84,7 +84,8 @@ TEST(Models, TablesListTheirModels)
 {
     EXPECT_EQ(ContactModels::names(), std::vector<std::string>{"linearSpringDashpot"});
     EXPECT_EQ(BondModels::names(), std::vector<std::string>{"parallelBond"});
-    EXPECT_EQ(DragModels::names(), std::vector<std::string>{"schillerNaumann"});
+    EXPECT_EQ(DragModels::names(),
+              (std::vector<std::string>{"schillerNaumann", "diFelice", "gidaspow"}));
     EXPECT_EQ(TurbulenceModels::names(), std::vector<std::string>{"none"});
 }
 
@@ -179,4 +180,50 @@ TEST(Models, SchillerNaumannIsTheDragLawsCorrection)
     EXPECT_NEAR(law.correction(10.0), 1.0 + 0.15 * std::pow(10.0, 0.687), 1e-12);
     EXPECT_FALSE(NoTurbulence::active);
     EXPECT_TRUE((NoTurbulence{}.fluctuation<3>(0, Vec<3>::Zero(), 0.0).isZero()));
+}
+
+// The drag laws of the porous bed (models/drag/DiFelice.H, Gidaspow.H): the total fluid force on a
+// grain over Stokes drag, f(Re, eps).
+TEST(Models, GidaspowGivesErgunsPressureDropInAUniformBed)
+{
+    // n grains per volume, each pulled by 3 pi mu d (u_f - u_p) f: the force per volume is
+    // Ergun's -dp/dx = 150 mu (1-eps)^2 U / (eps^3 d^2) + 1.75 rho (1-eps) U^2 / (eps^3 d) at the
+    // superficial velocity U = eps (u_f - u_p), for every eps below 0.8 and Re.
+    const Gidaspow law;
+    const double mu = 1.225 * 1.5e-5, rho = 1.225, d = 200e-6;
+    for (const double eps : {0.36, 0.45, 0.6, 0.79})
+    {
+        for (const double re : {0.1, 1.0, 10.0, 100.0})
+        {
+            const double slip = re * mu / (rho * d);
+            const double n = (1.0 - eps) / (M_PI * d * d * d / 6.0);
+            const double perVolume = n * 3.0 * M_PI * mu * d * slip * law.correction(re, eps);
+            const double u = eps * slip;
+            const double ergun =
+                150.0 * mu * (1 - eps) * (1 - eps) * u / (eps * eps * eps * d * d) +
+                1.75 * rho * (1 - eps) * u * u / (eps * eps * eps * d);
+            EXPECT_NEAR(perVolume, ergun, 1e-12 * ergun) << "eps " << eps << ", Re " << re;
+        }
+    }
+    // Above 0.8 Wen & Yu's, which is Schiller–Naumann's at eps = 1.
+    EXPECT_NEAR(law.correction(10.0, 1.0), SchillerNaumann{}.correction(10.0), 1e-12);
+}
+
+TEST(Models, DiFeliceLimitsAndErgun)
+{
+    const DiFelice law;
+    // eps = 1, Re -> 0: C_d Re / 24 -> 4.8^2 / 24 = 0.96 of Stokes drag (Dallavalle's C_d).
+    EXPECT_NEAR(law.correction(0.0, 1.0), 0.96, 1e-12);
+    // The formula, at one point: Re 10, eps 0.5 (Re_p = 5).
+    const double rep = 5.0, chi = 3.7 - 0.65 * std::exp(-0.5 * std::pow(1.5 - std::log10(rep), 2));
+    const double cd = std::pow(0.63 + 4.8 / std::sqrt(rep), 2);
+    EXPECT_NEAR(law.correction(10.0, 0.5), cd * 10.0 * std::pow(0.5, 2.0 - chi) / 24.0 / 0.5,
+                1e-12);
+    // Against Ergun in a packed bed at eps = 0.45 and Re 0.1: what docs/coupling.md quotes
+    // (Di Felice's law was fitted to suspensions; it falls short of Ergun in packed beds).
+    const double eps = 0.45, re = 0.1;
+    const double ratio = 18.0 * (1 - eps) * law.correction(re, eps) * eps * eps * eps /
+                         (150.0 * (1 - eps) * (1 - eps) * eps);
+    EXPECT_GT(ratio, 0.7);
+    EXPECT_LT(ratio, 0.9);
 }

@@ -1,0 +1,56 @@
+"""The porous bed's wind profile (postProcessing/profile/ of a coupling/bed porous run): the
+plan-averaged velocity against height with the log law entrainFoam fitted to it, as a PNG
+(`plotProfile CASE`; docs/coupling.md, "The porous bed")."""
+import argparse
+import csv
+import json
+import math
+from pathlib import Path
+
+
+def read(case):
+    """The profile's rows (height above the surface [d], velocity [m/s], fluid fraction) and the
+    fit of profile.json."""
+    folder = Path(case) / "postProcessing" / "profile"
+    rows = [(float(r["heightAboveSurface"]), float(r["velocity"]), float(r["fluidFraction"]))
+            for r in csv.DictReader(open(folder / "profile.csv"))]
+    return rows, json.loads((folder / "profile.json").read_text())
+
+
+def plot(case, output=None):
+    """Writes profile.png beside the profile: velocity and fluid fraction against height, the
+    fitted log law over its fit range."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    rows, fit = read(case)
+    d = fit["diameter"]
+    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(9, 5), sharey=True)
+    ax.plot([u for _, u, _ in rows], [h for h, _, _ in rows], "o", ms=3, label="entrainFoam")
+    lo, hi = fit["fitRange"]
+    heights = [lo + (hi - lo) * k / 50 for k in range(51)]
+    kappa = 0.4
+    law = [fit["fittedUStar"] / kappa * math.log((h + fit["zeroPlaneDepth"]) * d / fit["roughnessLength"])
+           for h in heights]
+    ax.plot(law, heights, "-", label="log law: z0 = %.3g d, zero plane %.3g d below, R² = %.4f"
+            % (fit["roughnessLength"] / d, fit["zeroPlaneDepth"], fit["rSquared"]))
+    ax.set_xlabel("plan-averaged U [m/s]")
+    ax.set_ylabel("height above the bed's surface [d]")
+    ax.set_yscale("symlog", linthresh=1)
+    ax.axhline(0, color="grey", lw=0.5)
+    ax.legend(fontsize=8)
+    ax2.plot([a for _, _, a in rows], [h for h, _, _ in rows], "-")
+    ax2.set_xlabel("fluid fraction")
+    fig.suptitle("u* = %g m/s" % fit["uStar"])
+    out = Path(output) if output else Path(case) / "postProcessing" / "profile" / "profile.png"
+    fig.savefig(out, dpi=120)
+    return out
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("case")
+    parser.add_argument("-o", "--output")
+    args = parser.parse_args(argv)
+    print("plotProfile: wrote", plot(args.case, args.output))
+    return 0
