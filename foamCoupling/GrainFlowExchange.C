@@ -130,13 +130,16 @@ template <int D> void GrainFlowExchange<D>::interpolate(dem::Particles<D>& p, st
     const double y0 = flow_.bottom();
     if (porous())
     {
+        // The filtered velocity: the cells' velocities averaged by the kernel, read in the grain's
+        // cell. The kernel is symmetric, so the flow's drag on its cell velocities,
+        // sum_c K_c U_c V_c with K spread by the kernel, equals sum_i K_i (filtered U)_i.
+        Foam::vectorField filtered(U.primitiveField() * flow_.mesh().V().field());
+        kernel_->smooth(filtered);
         const Foam::scalarField& alpha = flow_.fluidFraction();
         for (std::size_t i = 0; i < owned; ++i)
         {
             const bool inside = insideMesh(p.position[i]);
-            const Foam::vector v = inside
-                                       ? cellPoint.interpolate(meshPoint(p.position[i]), cell_[i])
-                                       : Foam::vector::zero;
+            const Foam::vector v = inside ? filtered[cell_[i]] : Foam::vector::zero;
             for (int a = 0; a < D; ++a)
             {
                 p.fluidVelocity[i][a] = v[a];
@@ -215,8 +218,10 @@ MomentumBalance GrainFlowExchange<D>::spreadPorous(const dem::Particles<D>& p, s
                                                    const std::vector<double>& rate)
 {
     const Foam::label cells = flow_.mesh().nCells();
-    Foam::vectorField impulse(cells, Foam::Zero);
-    Foam::scalarField coefficient(cells, 0.0);
+    // sum of K_i u_i, with u_i the velocity that gives grain i's drag impulse J_i of the step at
+    // the flow's velocity v_i at its centre: K_i (v_i - u_i) dt = J_i
+    Foam::vectorField momentum(cells, Foam::Zero);
+    Foam::scalarField coefficient(cells, 0.0); // sum of K_i
     MomentumBalance b;
     cell_.resize(owned, -1);
     for (std::size_t i = 0; i < owned; ++i)
@@ -226,30 +231,25 @@ MomentumBalance GrainFlowExchange<D>::spreadPorous(const dem::Particles<D>& p, s
             continue; // (no drag: exposure 0)
         }
         const Foam::label cell = locate(i, meshPoint(p.position[i]));
-        Foam::vector j = Foam::Zero;
+        Foam::vector v = Foam::Zero, j = Foam::Zero;
         for (int a = 0; a < D; ++a)
         {
+            v[a] = p.fluidVelocity[i][a];
             j[a] = p.dragImpulse[i][a];
         }
-        impulse[cell] -= j;
+        momentum[cell] += rate[i] * v - j / dt;
         coefficient[cell] += rate[i];
         b.grains += j.x();
         b.magnitude += Foam::mag(j);
     }
-    kernel_->smooth(impulse);
+    kernel_->smooth(momentum);
     kernel_->smooth(coefficient);
     // [m/s^2] and [1/s]: per unit volume and fluid density, as the flow's equations are written
-    Foam::vectorField& s = flow_.source().primitiveFieldRef();
-    s = impulse / (fluidDensity * dt);
+    flow_.source().primitiveFieldRef() = momentum / fluidDensity;
     flow_.dragCoefficient().primitiveFieldRef() = coefficient / fluidDensity;
-    const Foam::scalarField& volume = flow_.mesh().V();
-    forAll(s, cell)
-    {
-        b.fluid += s[cell].x() * fluidDensity * volume[cell] * dt;
-    }
     flow_.source().correctBoundaryConditions();
     flow_.dragCoefficient().correctBoundaryConditions();
-    return b;
+    return b; // (b.fluid: what the flow feels, after its step; SolvedWind::logMomentum)
 }
 
 template class GrainFlowExchange<2>;

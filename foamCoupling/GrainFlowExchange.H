@@ -17,10 +17,14 @@
 // reaches into the bed and the flow is the volume-averaged one of WindFlow. Each fluid step,
 // mapSolids spreads the grains' volumes over the cells with the smoothing kernel
 // (KernelSmoothing.H) into the flow's fluid fraction; interpolate gives every grain inside the
-// mesh the cell-point interpolated velocity and the solid fraction of its cell, and marks it
-// exposed (1) or, below the mesh, not (0): no exposure rule, the flow's decay into the bed does the
-// shielding; deposit spreads the impulses and the drag coefficients by the same kernel (both
-// totals exact to round-off).
+// mesh the filtered velocity (the cells' velocities averaged by the same kernel, read in its cell)
+// and the solid fraction of its cell, and marks it exposed (1) or, below or above the mesh, not
+// (0): no exposure rule, the flow's decay into the bed does the shielding. depositPorous spreads
+// the grains' drag coefficients K_i and K_i u_i by the kernel (totals exact to round-off), for
+// the flow's implicit drag -K (U - u_p); u_i is the velocity that gives the impulse J_i the grain
+// received in the step at its filtered velocity v_i, K_i (v_i - u_i) dt = J_i. The kernel being
+// symmetric, the flow then loses the grains' impulses plus sum_i K_i (v_i(new) - v_i) dt, the
+// change of the filtered velocity over the step: zero in a steady flow, and of either sign.
 #pragma once
 
 #include "Box.H"
@@ -71,8 +75,9 @@ public:
     // (p.dragImpulse; two-way coupling) and returns this rank's balance of the exchange.
     MomentumBalance deposit(const dem::Particles<D>& p, std::size_t owned, double fluidDensity,
                             double dt);
-    // Porous bed: the same, spread by the kernel, and the flow's drag coefficient K [1/s], the sum
-    // of dragRate(i) [kg/s] of the grains per fluid mass, spread the same way.
+    // Porous bed: the flow's drag coefficient K [1/s] (the sum of dragRate(i) [kg/s] of the
+    // grains per volume and fluid density) and K u_p, spread by the kernel. The balance has the
+    // grains' impulses only (grains, magnitude): what the flow felt is known after its step.
     template <class DragRate>
     MomentumBalance depositPorous(const dem::Particles<D>& p, std::size_t owned,
                                   double fluidDensity, double dt, DragRate&& dragRate)
@@ -123,8 +128,11 @@ private:
     std::vector<char> wallCell_;              // 1 for the cells on the bed wall
     std::unique_ptr<KernelSmoothing> kernel_; // (porous bed)
 
-    // The cell of each owned grain inside the mesh, -1 below its bottom (porous bed).
-    bool insideMesh(const dem::Vec<D>& x) const { return x[dem::verticalAxis] >= flow_.bottom(); }
+    // Whether a grain's centre lies in the mesh's height (porous bed: those outside feel no flow).
+    bool insideMesh(const dem::Vec<D>& x) const
+    {
+        return x[dem::verticalAxis] >= flow_.bottom() && x[dem::verticalAxis] <= flow_.top();
+    }
     MomentumBalance spreadPorous(const dem::Particles<D>& p, std::size_t owned, double fluidDensity,
                                  double dt, const std::vector<double>& rate);
 

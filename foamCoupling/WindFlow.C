@@ -92,10 +92,10 @@ WindFlow::WindFlow(Foam::Time& runTime, bool porous)
                                         IOobject::NO_READ, IOobject::NO_WRITE),
                                mesh_, dimensionedScalar("zero", dimless / dimTime, 0.0),
                                zeroGradientFvPatchScalarField::typeName));
-        carried_.reset(new volVectorField(IOobject("carriedDrag", runTime.timeName(), mesh_,
-                                                   IOobject::NO_READ, IOobject::NO_WRITE),
-                                          mesh_, dimensionedVector("zero", dimAcceleration, Zero),
-                                          zeroGradientFvPatchVectorField::typeName));
+        carried_.reset(new volVectorField(
+            IOobject("grainDrag", runTime.timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE),
+            mesh_, dimensionedVector("zero", dimAcceleration, Zero),
+            zeroGradientFvPatchVectorField::typeName));
         phaseTurbulence_ = PhaseTurbulence::New(*alpha_, U_, *alphaPhi_, phi_, *laminarTransport_);
     }
     validateTurbulence();
@@ -246,15 +246,13 @@ void WindFlow::correctPressure(Foam::fvVectorMatrix& UEqn)
 }
 
 // The porous bed's step (WindFlow.H): the fluid fraction weights the time derivative, the
-// convection, the stresses and the body force; the drag's reaction is the explicit source plus the
-// implicit -K (U - U^n).
+// convection, the stresses and the body force; the drag's reaction -K (U - u_p) is implicit in U.
 void WindFlow::solvePorous()
 {
     using namespace Foam;
     const volScalarField& alpha = *alpha_;
     const volScalarField& K = *dragCoefficient_;
-    volVectorField& carried = *carried_;
-    const volVectorField Un("Un", U_); // the velocity the grains saw during this step
+    volVectorField& taken = *carried_;
     const dimensionedVector bodyForce("bodyForce", dimAcceleration, vector(bodyForce_, 0, 0));
     *alphaPhi_ = fvc::interpolate(alpha) * phi_;
     while (pimple_.loop())
@@ -263,7 +261,7 @@ void WindFlow::solvePorous()
         tmp<fvVectorMatrix> tUEqn(fvm::ddt(alpha, U_) + fvm::div(alphaPhi, U_) -
                                       fvm::Sp(fvc::ddt(alpha) + fvc::div(alphaPhi), U_) +
                                       phaseTurbulence_->divDevRhoReff(U_) + fvm::Sp(K, U_) ==
-                                  fvOptions_(U_) + alpha * bodyForce + source_ + K * Un);
+                                  fvOptions_(U_) + alpha * bodyForce + source_);
         fvVectorMatrix& UEqn = tUEqn.ref();
         UEqn.relax();
         fvOptions_.constrain(UEqn);
@@ -282,7 +280,7 @@ void WindFlow::solvePorous()
             phaseTurbulence_->correct();
         }
     }
-    carried = K * (U_ - Un); // what the implicit part took beyond the grains' impulses
+    taken = K * U_ - source_; // the drag the flow felt in this step, K (U - u_p)
 }
 
 // The porous bed's pressure correction: continuity of the fluid, d(alpha)/dt + div(alpha phi) = 0,

@@ -15,17 +15,17 @@
 // form of Anderson & Jackson's model B, in which the fluid keeps the whole pressure gradient and
 // the grains receive the whole fluid force (their drag law gives it):
 //     d(alpha)/dt + div(alpha U) = 0
-//     d(alpha U)/dt + div(alpha phi U) - div(alpha nuEff dev2(grad U)) = -grad p + alpha f + s
-//                                                                       - K (U - U^n)
+//     d(alpha U)/dt + div(alpha phi U) - div(alpha nuEff dev2(grad U)) = -grad p + alpha f
+//                                                                       - K (U - u_p)
 // with k-epsilon weighted by alpha (OpenFOAM's PhaseIncompressibleTurbulenceModel, as Debian builds
-// it for DPMFoam; no canopy sources). s is minus the grains' drag impulses of the step (explicit).
-// K [1/s] is the grains' drag coefficient per unit volume and fluid density (dragCoefficient(), set
-// by the caller): the implicit -K (U - U^n), U^n the velocity the grains saw during the step, makes
-// the reaction as stable as a fully implicit drag at any cell size (the cell's velocity relaxes by
-// 1/(1 + K dt) per step). It takes momentum beyond the grains' impulses, K (U - U^n) per unit
-// volume and density (carried(), after each step): zero in a steady flow, and, summed over the
-// steps of a run, K (U_end - U_start): bounded by the bed cells' own change, not growing with time.
-// (Giving it back the next step would make the sum exact but the scheme ring at large K dt.)
+// it for DPMFoam; no canopy sources). K [1/s] is the grains' drag coefficient per unit volume and
+// fluid density and K u_p their drag-weighted velocity (dragCoefficient() and source(), both set by
+// the caller from the grains, spread by the kernel): the drag is implicit in the cell's own
+// velocity, as in the CFD-DEM codes of sediment (CFDEMcoupling's Ksl, SediFoam), so that it damps
+// every mode of the flow at any K dt and cell size. What the flow felt in a step, K (U - u_p) with
+// the step's new U (grainDrag(), after each step), differs from the impulses the grains received
+// with the velocity of the step's start at their centres: the balance is measured, not exact
+// (docs/coupling.md, "The porous bed").
 #pragma once
 
 #include "PhaseIncompressibleTurbulenceModel.H"
@@ -54,17 +54,18 @@ public:
     Foam::fvMesh& mesh() { return mesh_; }
     const Foam::fvMesh& mesh() const { return mesh_; }
     const Foam::volVectorField& U() const { return U_; }
-    // [m/s^2] the explicit source s, zero until set; the caller fills its internal field.
+    // [m/s^2] the explicit source s, zero until set; the caller fills its internal field (the
+    // porous bed: K u_p).
     Foam::volVectorField& source() { return source_; }
 
     // The porous bed (porous() only): the fluid fraction alpha and the drag coefficient K [1/s]
-    // that the caller sets before each step; after it, the momentum per unit volume, density and
-    // time that the implicit part took beyond the grains' impulses, K (U - U^n) [m/s^2] per cell.
+    // that the caller sets before each step; after it, the drag the flow felt, K (U - u_p)
+    // [m/s^2] per cell (per unit volume and density).
     bool porous() const { return alpha_.valid(); }
     Foam::volScalarField& fluidFraction() { return *alpha_; }
     const Foam::volScalarField& fluidFraction() const { return *alpha_; }
     Foam::volScalarField& dragCoefficient() { return *dragCoefficient_; }
-    const Foam::volVectorField& carried() const { return *carried_; }
+    const Foam::volVectorField& grainDrag() const { return *carried_; }
     // [m^3] the fluid's volume, sum of alpha V over the cells (all ranks)
     double fluidVolume() const;
 

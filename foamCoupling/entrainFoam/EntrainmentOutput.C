@@ -123,7 +123,6 @@ void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEven
           << "  \"couplingBed\": \"porous\",\n"
           << "  \"grainShearRatio\": " << jsonNumber(f.grainShearRatio) << ",\n"
           << "  \"largestSolidFraction\": " << jsonNumber(f.largestSolidFraction) << ",\n"
-          << "  \"implicitCarriedMax\": " << jsonNumber(f.implicitCarriedMax) << ",\n"
           << "  \"roughnessLength\": " << jsonNumber(f.roughnessLength) << ",\n"
           << "  \"displacementHeight\": " << jsonNumber(f.displacementHeight);
     }

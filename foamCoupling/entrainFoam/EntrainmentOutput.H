@@ -40,7 +40,6 @@ struct RunFigures
     bool porousBed = false;
     double grainShearRatio = 0.0;      // summed streamwise drag / (rho u*^2 A) at the release
     double largestSolidFraction = 0.0; // of a cell, at the release
-    double implicitCarriedMax = 0.0;   // largest carried momentum / a step's sum |J_i|
     double roughnessLength = 0.0;      // [m] z0 of the log law fitted over the bed at the release
     double displacementHeight = 0.0;   // [m] its zero plane y0
 };

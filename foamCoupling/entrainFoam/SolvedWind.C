@@ -456,12 +456,12 @@ void SolvedWind<D>::exchangeMomentum(dem::Simulation<D>& sim, const char* phase,
     b.grains = ranks.sum(b.grains);
     b.fluid = ranks.sum(b.fluid);
     b.magnitude = ranks.sum(b.magnitude);
-    worstImbalance_ = std::max(worstImbalance_, b.relativeError());
     if (porous())
     {
-        pending_ = b; // (logged after the flow's step, with what its implicit part took)
+        pending_ = b; // (logged after the flow's step, with the drag it felt)
         return;
     }
+    worstImbalance_ = std::max(worstImbalance_, b.relativeError());
     const double shear = flow_->bedShearStress(); // (collective)
     if (ranks.master())
     {
@@ -471,32 +471,25 @@ void SolvedWind<D>::exchangeMomentum(dem::Simulation<D>& sim, const char* phase,
     }
 }
 
-// The porous bed's row of momentum.csv, after the flow's step: the grains' impulses and the
-// explicit source (equal to round-off: relativeError), the fluid's loss including what the
-// implicit part took beyond them (implicitCarried [N s]: zero in a steady flow, and its running sum
-// is bounded by the bed cells' change of velocity; WindFlow.H).
-template <int D>
-void SolvedWind<D>::logMomentum(const char* phase, const MomentumBalance& b, double carried)
+// The porous bed's row of momentum.csv, after the flow's step: the impulses the grains received
+// (with the flow's velocity at the step's start) and the momentum the flow lost to their drag
+// (implicit, with its new velocity), taken [N s], and their difference relative to the impulses.
+template <int D> void SolvedWind<D>::logMomentum(const char* phase, MomentumBalance b, double taken)
 {
-    const double fluid = b.fluid - carried;
-    carried_ += carried; // (the running sum)
-    if (b.magnitude > 0)
-    {
-        worstCarried_ = std::max(worstCarried_, std::abs(carried) / b.magnitude);
-    }
+    b.fluid = -taken;
+    worstImbalance_ = std::max(worstImbalance_, b.relativeError());
     const double shear = flow_->bedShearStress(); // (collective)
     if (ranks_->master())
     {
         const double uStar = s_.wind.uStar;
-        momentumLog_ << runTime_.value() << ',' << phase << ',' << b.grains << ',' << fluid << ','
-                     << b.relativeError() << ',' << shear / (uStar * uStar) << ',' << carried
-                     << std::endl;
+        momentumLog_ << runTime_.value() << ',' << phase << ',' << b.grains << ',' << b.fluid << ','
+                     << b.relativeError() << ',' << shear / (uStar * uStar) << std::endl;
     }
 }
 
-template <int D> double SolvedWind<D>::carriedMomentum(double dt) const
+template <int D> double SolvedWind<D>::dragTaken(double dt) const
 {
-    const Foam::vectorField& c = flow_->carried().primitiveField();
+    const Foam::vectorField& c = flow_->grainDrag().primitiveField();
     const Foam::scalarField& volume = flow_->mesh().V();
     double sum = 0.0;
     forAll(c, cell)
@@ -508,9 +501,8 @@ template <int D> double SolvedWind<D>::carriedMomentum(double dt) const
 
 // The plan-averaged streamwise velocity against height (fluid-weighted, sum alpha U V / sum alpha V
 // over each level of cells; the shipped meshes are structured, so a level is one row of cell
-// centres), with the fluid fraction, and the log law u*_fit/kappa ln((y - y0)/z0) fitted to it over
-// 5-50 d above the surface: u*_fit, z0 and the zero plane y0 (least squares, with its R^2). In the
-// channel the stress falls linearly with height, so u*_fit comes out below the run's u*.
+// centres), with the fluid fraction, and the log law fitted to it over 5-50 d above the surface: z0
+// and the zero plane y0 (least squares, with its R^2; below).
 template <int D> void SolvedWind<D>::writeProfile()
 {
     const WindFlow& flow = *flow_;
@@ -526,7 +518,8 @@ template <int D> void SolvedWind<D>::writeProfile()
     levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
     const Foam::label n = static_cast<Foam::label>(levels.size());
     Foam::scalarList u(n, 0.0), alphaV(n, 0.0), volume(n, 0.0);
-    const Foam::scalarField& alpha = flow.fluidFraction().primitiveField();
+    const Foam::scalarField alpha(flow.porous() ? flow.fluidFraction().primitiveField()
+                                                : Foam::scalarField(mesh.nCells(), 1.0));
     forAll(mesh.C(), cell)
     {
         const double y = std::round(mesh.C()[cell].y() / (1e-3 * d)) * 1e-3 * d;
@@ -557,34 +550,54 @@ template <int D> void SolvedWind<D>::writeProfile()
             fitU.push_back(mean);
         }
     }
-    // U = u*_fit/kappa ln((y - y0)/z0): for each trial zero plane y0 (surface - 20 d .. surface +
-    // 1 d, steps of d/100) a straight line of U against ln(y - y0); the y0 of the best R^2 wins
-    // (profile.json says when it lies on the range's edge: no log law of that form fits better).
+    // The log law U = u*/kappa ln((y - y0)/z0) with the run's u* (the grains and the wall carry
+    // exactly rho u*^2): for each trial zero plane y0 (s - 20 d .. s + 1 d below the lowest fitted
+    // level, steps of d/100) the best offset -u*/kappa ln z0 is the mean residual; the y0 of the
+    // smallest residual (largest R^2) wins. (Validated on the wall bed, whose wall function
+    // imposes z0 = d/30: docs/coupling.md.)
     const int points = static_cast<int>(fitY.size());
-    fitQuality_ = 0.0;
+    auto g = [](double y, double y0) { return std::log(y - y0); };
+    double meanU = 0.0, total = 0.0;
+    for (int k = 0; k < points; ++k)
+    {
+        meanU += fitU[k] / points;
+    }
+    for (int k = 0; k < points; ++k)
+    {
+        total += (fitU[k] - meanU) * (fitU[k] - meanU);
+    }
     const int trials = 2100;
-    int best = -1;
+    int best = -1, lastTried = -1;
+    double bestOffset = 0.0;
+    fitQuality_ = 0.0;
     for (int t = 0; t <= trials && points >= 3; ++t)
     {
         const double y0 = surface_ - 20.0 * d + t * 0.01 * d;
-        double sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
+        if (y0 >= fitY.front())
+        {
+            break;
+        }
+        lastTried = t;
+        double offset = 0.0; // the mean of U - u*/kappa ln(y - y0), and the residual about it
         for (int k = 0; k < points; ++k)
         {
-            const double x = std::log(fitY[k] - y0), y = fitU[k];
-            sx += x, sy += y, sxx += x * x, sxy += x * y, syy += y * y;
+            offset += (fitU[k] - uStar / kappa * g(fitY[k], y0)) / points;
         }
-        const double cov = sxy - sx * sy / points, varX = sxx - sx * sx / points,
-                     varY = syy - sy * sy / points;
-        const double r2 = cov * cov / (varX * varY);
-        if (r2 > fitQuality_ && cov > 0)
+        double residual = 0.0;
+        for (int k = 0; k < points; ++k)
         {
-            const double slope = cov / varX, intercept = (sy - slope * sx) / points;
-            fitQuality_ = r2;
-            best = t;
-            fittedZeroPlane_ = y0;
-            fittedUStar_ = kappa * slope;
-            fittedZ0_ = std::exp(-intercept / slope);
+            const double e = fitU[k] - uStar / kappa * g(fitY[k], y0) - offset;
+            residual += e * e;
         }
+        const double r2 = total > 0 ? 1.0 - residual / total : 0.0;
+        if (r2 > fitQuality_)
+        {
+            fitQuality_ = r2, best = t, bestOffset = offset, fittedZeroPlane_ = y0;
+        }
+    }
+    if (best >= 0)
+    {
+        fittedZ0_ = std::exp(-kappa * bestOffset / uStar);
     }
     if (Foam::Pstream::master())
     {
@@ -596,17 +609,16 @@ template <int D> void SolvedWind<D>::writeProfile()
              << ",\n  \"displacementHeight\": " << fittedZeroPlane_
              << ",\n  \"zeroPlaneDepth\": " << (surface_ - fittedZeroPlane_) / d
              << ",\n  \"zeroPlaneOnRangeEdge\": "
-             << (best == 0 || best == trials ? "true" : "false")
-             << ",\n  \"fittedUStar\": " << fittedUStar_ << ",\n  \"diameter\": " << d
+             << (best == 0 || best == lastTried ? "true" : "false") << ",\n  \"diameter\": " << d
+             << ",\n  \"bodyForce\": " << flow.bodyForce()
              << ",\n  \"fitRange\": [5, 50],\n  \"fitPoints\": " << points
              << ",\n  \"rSquared\": " << fitQuality_ << "\n}\n";
         replaceFile(caseDir_ + "/postProcessing/profile/profile.json", json.str());
     }
-    Foam::Info << "Profile over the porous bed (postProcessing/profile/): log law over 5-50 d with "
+    Foam::Info << "Profile over the bed (postProcessing/profile/): log law over 5-50 d with "
                << points << " levels, z0 = " << format(fittedZ0_ / d, 4).c_str()
                << " d, zero plane " << format((surface_ - fittedZeroPlane_) / d, 4).c_str()
-               << " d below the surface, u* " << format(fittedUStar_ / uStar, 4).c_str()
-               << " of the run's, R^2 = " << format(fitQuality_, 5).c_str() << Foam::endl;
+               << " d below the surface, R^2 = " << format(fitQuality_, 5).c_str() << Foam::endl;
 }
 
 // The porous bed: the solids mapped from the grains, and the body force that makes the wall and the
@@ -646,9 +658,8 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
     {
         Foam::mkDir(caseDir_ + "/postProcessing/entrainment");
         momentumLog_.open(momentumPath);
-        momentumLog_ << "flowTime,phase,grainImpulse,fluidMomentum,relativeError,bedShearRatio"
-                     << (porous() ? ",implicitCarried\n" : "\n") << momentumKept
-                     << std::setprecision(6);
+        momentumLog_ << "flowTime,phase,grainImpulse,fluidMomentum,relativeError,bedShearRatio\n"
+                     << momentumKept << std::setprecision(6);
     }
     if (porous())
     {
@@ -675,7 +686,7 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
         fluidClock_.time([&] { flow_->solve(); });
         if (porous())
         {
-            logMomentum("spinUp", pending_, carriedMomentum(demStep_));
+            logMomentum("spinUp", pending_, dragTaken(demStep_));
         }
         runTime_.write();
         if (ranks.any(Clock::now() - lastReport > std::chrono::seconds(10)) || k + 1 == spinUpSteps)
@@ -697,10 +708,7 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
         const double area = Foam::gSum(flow_->bed().magSf());
         grainShear_ = pending_.grains / demStep_ / (s_.fluid.density * uStar * uStar * area);
     }
-    if (porous())
-    {
-        writeProfile();
-    }
+    writeProfile();
     const bool reuse = s_.coupling.initialFlow == CouplingSettings::InitialFlow::spinUp;
     if (!reuse && spinUpSteps > 0)
     {
@@ -756,7 +764,7 @@ template <int D> void SolvedWind<D>::afterSteps(dem::Simulation<D>& sim, Ranks<D
     fluidClock_.time([&] { flow_->solve(); });
     if (porous())
     {
-        logMomentum("release", pending_, carriedMomentum(fluidStep_));
+        logMomentum("release", pending_, dragTaken(fluidStep_));
     }
     runTime_.write();
 }
@@ -808,7 +816,6 @@ template <int D> void SolvedWind<D>::addFigures(RunFigures& f, const Ranks<D>& r
     f.porousBed = porous();
     f.grainShearRatio = grainShear_;
     f.largestSolidFraction = largestSolidFraction_;
-    f.implicitCarriedMax = worstCarried_;
     f.roughnessLength = fittedZ0_;
     f.displacementHeight = fittedZeroPlane_;
     figures_ = f;

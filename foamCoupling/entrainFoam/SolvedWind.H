@@ -114,11 +114,8 @@ private:
     std::ofstream momentumLog_;  // (the master's)
     Ranks<D>* ranks_ = nullptr;  // set by spinUp
 
-    // The porous bed (coupling/bed porous): the drag (for the grains' drag coefficients), the
-    // momentum the implicit drag part holds [N s] (streamwise, all ranks), the bed's plan area.
+    // The porous bed (coupling/bed porous): the drag (for the grains' drag coefficients).
     dem::WindDrag<D>* drag_ = nullptr;
-    double carried_ = 0.0;
-    double worstCarried_ = 0.0; // the largest carried momentum relative to a step's impulses
     double largestSolidFraction_ = 0.0;
     MomentumBalance pending_; // a porous step's explicit balance, logged after the flow's step
 
@@ -127,12 +124,12 @@ private:
     // The porous bed's body force: u*^2 A / (fluid volume), so that the wall and the grains carry
     // rho u*^2 A in equilibrium.
     void drivePorousFlow(dem::Simulation<D>& sim, const Ranks<D>& ranks);
-    void logMomentum(const char* phase, const MomentumBalance& b, double carried);
-    // [N s] the streamwise momentum the implicit drag part took in the flow's last step, over dt
-    double carriedMomentum(double dt) const;
+    void logMomentum(const char* phase, MomentumBalance b, double taken);
+    // [N s] the streamwise momentum the flow lost to the grains' drag in its last step, over dt
+    double dragTaken(double dt) const;
     double grainShear_ = 0.0; // porous: summed streamwise drag / (rho u*^2 A) at the release
     // The porous bed's profile at the release: the fitted log law's z0 [m], zero plane [m], R^2.
-    double fittedZ0_ = 0.0, fittedZeroPlane_ = 0.0, fitQuality_ = 0.0, fittedUStar_ = 0.0;
+    double fittedZ0_ = 0.0, fittedZeroPlane_ = 0.0, fitQuality_ = 0.0;
     double surface_ = 0.0; // [m] the bed's surface
     // postProcessing/profile/profile.csv (height, plan-averaged U and fluid fraction) and the log
     // law fitted to it over 5-50 d above the surface.

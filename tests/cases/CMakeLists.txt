@@ -51,3 +51,8 @@ add_test(NAME case.porousBed.partition COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testP
 set_tests_properties(case.porousBed.partition PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME case.porousBed.errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testPorousBed ${CMAKE_SOURCE_DIR} errors)
 set_tests_properties(case.porousBed.errors PROPERTIES LABELS case TIMEOUT 300)
+# Laminar flow through a held packed bed with the porous bed's whole solver: Ergun within 10 %.
+add_test(NAME case.porousBed.ergun2D COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testPorousErgun ${CMAKE_SOURCE_DIR})
+set_tests_properties(case.porousBed.ergun2D PROPERTIES LABELS case TIMEOUT 300)
+add_test(NAME case.porousBed.ergun3D COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testPorousErgun ${CMAKE_SOURCE_DIR} 3)
+set_tests_properties(case.porousBed.ergun3D PROPERTIES LABELS case TIMEOUT 300)

@@ -72,13 +72,14 @@ endforeach()
 
 # A grain falling in still air through the coupled modes' parts (tests/foam/fallingGrain): its
 # speed reaches the Schiller–Naumann terminal velocity within 2 % (oneWay, 2D and 3D), and in
-# twoWay its speed relative to the air does, with the momentum exchanged to 1e-10.
+# twoWay its speed relative to the air does, with the momentum exchanged to 1e-10; porous: the
+# same through the porous bed's flow, kernel and exchange (and with the diFelice law).
 add_executable(terminalVelocity fallingGrain/terminalVelocity.C)
 target_link_libraries(terminalVelocity PRIVATE foamCoupling)
 target_compile_options(terminalVelocity PRIVATE ${ENTRAIN_CXX_WARNINGS})
 set_target_properties(terminalVelocity PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 foreach(_dim 2 3)
-  foreach(_mode oneWay twoWay)
+  foreach(_mode oneWay twoWay porous)
     add_test(NAME foam.fallingGrain.${_dim}D.${_mode}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fallingGrain/testFallingGrain
                      $<TARGET_FILE:terminalVelocity> ${CMAKE_CURRENT_SOURCE_DIR}/fallingGrain
@@ -89,6 +90,15 @@ foreach(_dim 2 3)
       TIMEOUT 300)
   endforeach()
 endforeach()
+# The porous bed's parts with a voidage-corrected law: its own terminal velocity at fluid fraction 1.
+add_test(NAME foam.fallingGrain.2D.porous.diFelice
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fallingGrain/testFallingGrain
+                 $<TARGET_FILE:terminalVelocity> ${CMAKE_CURRENT_SOURCE_DIR}/fallingGrain
+                 ${CMAKE_CURRENT_BINARY_DIR} 2 porous diFelice)
+set_tests_properties(foam.fallingGrain.2D.porous.diFelice PROPERTIES
+  LABELS foam
+  ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR};PATH=/usr/bin:/bin:$ENV{PATH}"
+  TIMEOUT 300)
 
 # Unit tests of the coupling layer's helpers that need no OpenFOAM (the JSON reader), built from
 # their sources so that the test program starts without OpenFOAM's environment.

@@ -17,6 +17,11 @@ def read(case):
     return rows, json.loads((folder / "profile.json").read_text())
 
 
+def logLaw(fit, y, kappa=0.4):
+    """The log law entrainFoam fits (SolvedWind.C, writeProfile): U = u*/kappa ln((y - y0)/z0)."""
+    return fit["uStar"] / kappa * math.log((y - fit["displacementHeight"]) / fit["roughnessLength"])
+
+
 def plot(case, output=None):
     """Writes profile.png beside the profile: velocity and fluid fraction against height, the
     fitted log law over its fit range."""
@@ -29,9 +34,7 @@ def plot(case, output=None):
     ax.plot([u for _, u, _ in rows], [h for h, _, _ in rows], "o", ms=3, label="entrainFoam")
     lo, hi = fit["fitRange"]
     heights = [lo + (hi - lo) * k / 50 for k in range(51)]
-    kappa = 0.4
-    law = [fit["fittedUStar"] / kappa * math.log((h + fit["zeroPlaneDepth"]) * d / fit["roughnessLength"])
-           for h in heights]
+    law = [logLaw(fit, h * d + fit["surfaceHeight"]) for h in heights]
     ax.plot(law, heights, "-", label="log law: z0 = %.3g d, zero plane %.3g d below, R² = %.4f"
             % (fit["roughnessLength"] / d, fit["zeroPlaneDepth"], fit["rSquared"]))
     ax.set_xlabel("plan-averaged U [m/s]")
