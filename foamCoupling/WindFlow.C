@@ -79,10 +79,21 @@ WindFlow::WindFlow(Foam::Time& runTime, bool porous)
     else
     {
         using namespace Foam;
-        alpha_.reset(new volScalarField(
-            IOobject("alpha", runTime.timeName(), mesh_, IOobject::NO_READ, IOobject::AUTO_WRITE),
-            mesh_, dimensionedScalar("one", dimless, 1.0),
-            zeroGradientFvPatchScalarField::typeName));
+        // A restart reads the fraction its state was written with (the next step's d(alpha)/dt
+        // needs it as it was); a new run starts from 1, which the grains replace.
+        IOobject alphaIo("alpha", runTime.timeName(), mesh_, IOobject::MUST_READ,
+                         IOobject::AUTO_WRITE);
+        if (alphaIo.typeHeaderOk<volScalarField>(true))
+        {
+            alpha_.reset(new volScalarField(alphaIo, mesh_));
+        }
+        else
+        {
+            alpha_.reset(new volScalarField(IOobject("alpha", runTime.timeName(), mesh_,
+                                                     IOobject::NO_READ, IOobject::AUTO_WRITE),
+                                            mesh_, dimensionedScalar("one", dimless, 1.0),
+                                            zeroGradientFvPatchScalarField::typeName));
+        }
         alpha_->oldTime(); // (its old value is kept from now on: d(alpha)/dt)
         alphaPhi_.reset(new surfaceScalarField(
             IOobject("alphaPhi", runTime.timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE),

@@ -317,6 +317,12 @@ template <int D> void SolvedWind<D>::prepare(bool restart)
         throw dem::BedFileError(path, "is missing or not a coupled run's restart file "
                                       "(a coupled run writes it with its VTK files)");
     }
+    // (the porous bed's: its body force, set at the release from the fluid volume of that time)
+    if (porous() && !(in >> restartBodyForce_))
+    {
+        throw dem::BedFileError(path, "has no body force: it was written by a run without "
+                                      "coupling/bed porous");
+    }
     const std::string folder = std::string(runTime_.path()) + "/" + name; // (processor*/)
     if (!Foam::isDir(folder))
     {
@@ -630,7 +636,8 @@ template <int D> void SolvedWind<D>::drivePorousFlow(dem::Simulation<D>& sim, co
     WindFlow& flow = *flow_;
     const double area = Foam::gSum(flow.bed().magSf());
     const double uStar = s_.wind.uStar;
-    flow.setBodyForce(uStar * uStar * area / flow.fluidVolume());
+    // (a restart keeps the body force of the run it continues)
+    flow.setBodyForce(restart_ ? restartBodyForce_ : uStar * uStar * area / flow.fluidVolume());
     Foam::Info << "Porous bed: the mesh from y = " << format(flow.bottom()).c_str()
                << " m (coupling/bedDepth " << s_.coupling.bedDepth << " d below the surface), "
                << "kernel width " << s_.coupling.kernelWidth << " d, largest solid fraction of a "
@@ -786,7 +793,12 @@ void SolvedWind<D>::write(Output<D>& output, dem::Simulation<D>& sim, Ranks<D>& 
         }
         std::ostringstream os;
         os << std::setprecision(17) << "entrainFoamFlow1 " << runTime_.value() << ' '
-           << runTime_.timeIndex() << ' ' << releaseTime_ << ' ' << runTime_.timeName() << '\n';
+           << runTime_.timeIndex() << ' ' << releaseTime_ << ' ' << runTime_.timeName();
+        if (porous())
+        {
+            os << ' ' << flow_->bodyForce();
+        }
+        os << '\n';
         replaceFile(output.restartFolder() + "/flow.dat", os.str());
     }
     else if (force)

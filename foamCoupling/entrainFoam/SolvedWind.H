@@ -117,6 +117,7 @@ private:
     // The porous bed (coupling/bed porous): the drag (for the grains' drag coefficients).
     dem::WindDrag<D>* drag_ = nullptr;
     double largestSolidFraction_ = 0.0;
+    double restartBodyForce_ = 0.0; // [m/s^2] the porous bed's, from restart/flow.dat
     MomentumBalance pending_; // a porous step's explicit balance, logged after the flow's step
 
     bool twoWay() const { return s_.coupling.twoWay(); }

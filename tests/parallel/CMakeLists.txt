@@ -16,7 +16,7 @@ endforeach()
 if(ENTRAIN_WITH_OPENFOAM) # (createBed and entrainFoam are built with OpenFOAM only)
 # entrainFoam -parallel against the serial run: a 2D sand bed, a 2D crust, a 3D bed, each continued
 # from one restart state on 1, 2 and 3 ranks, and a coupled threshold search with 2-rank trials.
-foreach(_kind sand2D crust2D bed3D coupled)
+foreach(_kind sand2D crust2D bed3D coupled porous)
   add_test(NAME parallel.entrainFoam.${_kind}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testEntrainFoamParallel ${CMAKE_SOURCE_DIR} ${_kind})
   set_tests_properties(parallel.entrainFoam.${_kind} PROPERTIES LABELS "case;parallel"

@@ -3,7 +3,7 @@
 usage: utilities/plotCoupledVsPrescribed CASE [BED]    (BED: the plot's name of the bed)
 
 Reads CASE/modes/<mode>/postProcessing/threshold/{threshold.json,threshold.csv} for the modes
-prescribed, oneWay and twoWay (those present) and writes CASE/postProcessing/coupledVsPrescribed/
+prescribed, oneWay, twoWay and twoWayPorous (those present) and writes CASE/postProcessing/coupledVsPrescribed/
   comparison.csv   mode,uStarThreshold,lower,upper,ratioToPrescribed,trials,wallTime
   curves.csv       mode,uStar,entrained,responseTime (every trial)
   comparison.png   response time against u* for each mode, with its u*t marked
@@ -17,7 +17,13 @@ from . import plots
 from .files import read_json
 from .tables import write_csv
 
-MODES = ["prescribed", "oneWay", "twoWay"]
+# The winds of the case: coupling/mode, and twoWayPorous, twoWay with coupling/bed porous.
+MODES = ["prescribed", "oneWay", "twoWay", "twoWayPorous"]
+
+
+def shields(u_star, diameter=200e-6, rho_p=2650.0, rho_f=1.225, g=9.81):
+    """The Shields number rho_f u*^2 / ((rho_p - rho_f) g d) of a friction velocity."""
+    return rho_f * u_star ** 2 / ((rho_p - rho_f) * g * diameter)
 
 
 def searches(case):
@@ -50,11 +56,12 @@ def main(argv=None):
                          upper=t["upper"],
                          ratioToPrescribed=t["uStarThreshold"] / reference["uStarThreshold"]
                          if reference else None,
+                         shields=shields(t["uStarThreshold"]),
                          trials=t.get("trials", ""), wallTime=float(t.get("wallTime", 0))))
     write_csv(out / "comparison.csv", ["mode", "uStarThreshold", "lower", "upper",
-                                       "ratioToPrescribed", "trials", "wallTime"], rows,
+                                       "ratioToPrescribed", "shields", "trials", "wallTime"], rows,
               formats=dict(uStarThreshold="%.4f", lower="%.4f", upper="%.4f",
-                           ratioToPrescribed="%.3f", wallTime="%.0f"))
+                           ratioToPrescribed="%.3f", shields="%.4f", wallTime="%.0f"))
     write_csv(out / "curves.csv", ["mode", "uStar", "entrained", "responseTime"],
               [dict(mode=mode, **{k: r[k] for k in ("uStar", "entrained", "responseTime")})
                for mode, (_, trials) in found.items() for r in trials])

@@ -299,7 +299,7 @@ def coupled_comparison(found, png, bed):
     if plt is None:
         return
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for (mode, (t, rows)), colour in zip(found.items(), ["C0", "C1", "C2"]):
+    for (mode, (t, rows)), colour in zip(found.items(), ["C0", "C1", "C2", "C3", "C4"]):
         pts = sorted((float(r["uStar"]), float(r["responseTime"])) for r in rows
                      if int(r["entrained"]) > 0 and r["responseTime"] not in ("", "nan"))
         if pts:
