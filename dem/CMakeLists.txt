@@ -6,6 +6,7 @@ add_library(dem
   models/contact/LinearSpringDashpot.C
   NeighbourList.C
   models/bond/ParallelBond.C
+  models/profile/DragPartition.C
   Exposure.C
   Bed.C
   BedFile.C

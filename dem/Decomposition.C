@@ -741,6 +741,22 @@ template <int D> bool Decomposition<D>::anyRank(bool flag)
     return any != 0;
 }
 
+template <int D> std::vector<double> Decomposition<D>::allGather(const std::vector<double>& local)
+{
+    const double start = now();
+    int count = static_cast<int>(local.size());
+    std::vector<int> counts(size_, 0), displacements(size_, 0);
+    MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
+    std::partial_sum(counts.begin(), counts.end() - 1, displacements.begin() + 1);
+    std::vector<double> all(displacements.back() + counts.back());
+    MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), displacements.data(),
+                   MPI_DOUBLE, comm_);
+    ++traffic_.messages;
+    traffic_.bytes += static_cast<long>(local.size() * sizeof(double));
+    traffic_.waitSeconds += now() - start;
+    return all;
+}
+
 template <int D>
 std::vector<std::vector<double>>
 Decomposition<D>::exchange(const std::vector<std::vector<double>>& send, int tag)

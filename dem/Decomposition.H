@@ -97,6 +97,7 @@ public:
     void updateGhosts(Simulation<D>& sim) override;
     void returnGhostForces(Simulation<D>& sim) override;
     bool anyRank(bool flag) override;
+    std::vector<double> allGather(const std::vector<double>& local) override;
 
 private:
     Simulation<D>& sim_;

@@ -3,7 +3,9 @@
 
 #include "Error.H"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <string>
 #include <unordered_set>
 
@@ -120,18 +122,42 @@ void WindDrag<D>::restoreExposure(Particles<D>& p, const std::vector<double>& fr
     lastUpdate_ = lastUpdate;
 }
 
+template <int D> void WindDrag<D>::setProfile(const WindProfile& profile, double planArea)
+{
+    if (std::holds_alternative<DragPartition>(profile))
+    {
+        requirePositive("wind/profile", planArea); // (the bed's plan area)
+    }
+    profile_ = profile;
+    planArea_ = planArea;
+    factor_ = 1.0;
+}
+
+template <int D>
+void WindDrag<D>::restorePartition(const PartitionSolution& first, const PartitionSolution& last)
+{
+    firstPartition_ = first;
+    partition_ = last;
+    factor_ = last.factor;
+    partitioned_ = true;
+}
+
 template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
 {
     auto& p = sim.particles();
     if (lastUpdate_ < 0 || sim.steps() - lastUpdate_ >= interval_)
     {
-        updateExposure(sim);
+        // (a map kept because nothing moved keeps its factor too: the same grains, unmoved)
+        if (updateExposure(sim))
+        {
+            updatePartition(sim);
+        }
     }
     const bool sleeping = sim.sleeping().enabled;
     if (sleeping)
     {
         lastDrag_.resize(p.size(), Vec<D>::Zero());
-        if (appliedUStar_ != wind_.uStar && !useFluid_)
+        if ((appliedUStar_ != wind_.uStar || appliedFactor_ != factor_) && !useFluid_)
         {
             for (std::size_t i = 0; i < sim.ownedGrains(); ++i) // the kept drag is the old wind's
             {
@@ -142,6 +168,7 @@ template <int D> void WindDrag<D>::apply(Simulation<D>& sim)
             }
         }
         appliedUStar_ = wind_.uStar;
+        appliedFactor_ = factor_;
     }
     total_.setZero();
     keptDrags_ = false;
@@ -230,7 +257,10 @@ Vec<D> WindDrag<D>::dragOn(const Law& law, const Turbulence& turbulence, const P
     }
     else
     {
-        slip[0] += wind_.velocity(p.position[i][verticalAxis]);
+        // An exposed bed grain feels the drag partition's share s of the log law (s = 1 with
+        // logLaw, and the product is then exact), an entrained grain the log law itself.
+        const double u = wind_.velocity(p.position[i][verticalAxis]);
+        slip[0] += p.entrained[i] ? u : factor_ * u;
     }
     if constexpr (Turbulence::active)
     {
@@ -259,7 +289,7 @@ template <int D> Vec<D> WindDrag<D>::totalForce(const Simulation<D>& sim) const
     return total;
 }
 
-template <int D> void WindDrag<D>::updateExposure(Simulation<D>& sim)
+template <int D> bool WindDrag<D>::updateExposure(Simulation<D>& sim)
 {
     auto& p = sim.particles();
     lastUpdate_ = sim.steps();
@@ -267,12 +297,13 @@ template <int D> void WindDrag<D>::updateExposure(Simulation<D>& sim)
     if (!sim.sleeping().enabled)
     {
         map_.compute(p, p.exposure);
-        return;
+        return true;
     }
+    // (Sleeping runs are serial: this early return is never one rank's alone.)
     const bool allAsleep = sim.sleepingGrains() == sim.ownedGrains();
     if (allAsleep && mapOfSleepingBed_ == sim.sleepTransitions())
     {
-        return; // nothing moved since the last map
+        return false; // nothing moved since the last map
     }
     // The sleeping grains' part of the map is kept while none falls asleep or wakes; each
     // update adds the awake grains (and any ghosts) to it.
@@ -303,6 +334,84 @@ template <int D> void WindDrag<D>::updateExposure(Simulation<D>& sim)
             sim.wakeGrain(i); // it starts or stops feeling the wind
         }
     }
+    return true;
+}
+
+template <int D> void WindDrag<D>::updatePartition(const Simulation<D>& sim)
+{
+    if (!std::holds_alternative<DragPartition>(profile_) || useFluid_)
+    {
+        return;
+    }
+    partition_ = solvePartition(sim, sim.particles().exposure);
+    factor_ = partition_.factor;
+    if (!partitioned_)
+    {
+        firstPartition_ = partition_;
+        partitioned_ = true;
+    }
+}
+
+template <int D> PartitionSolution WindDrag<D>::previewPartition(const Simulation<D>& sim) const
+{
+    ExposureMap<D> map = map_;
+    std::vector<double> exposure;
+    map.compute(sim.particles(), exposure);
+    return solvePartition(sim, exposure);
+}
+
+template <int D>
+PartitionSolution WindDrag<D>::solvePartition(const Simulation<D>& sim,
+                                              const std::vector<double>& exposure) const
+{
+    const auto& partition = std::get<DragPartition>(profile_);
+    const auto& p = sim.particles();
+    // Per exposed bed grain in the wind: id, m / T_p [kg/s], diameter [m], u_log [m/s]; every
+    // rank's, in the order of the ids, so that every rank (and a serial run) sums alike.
+    constexpr std::size_t fields = 4;
+    std::vector<double> local;
+    for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
+    {
+        const double u = wind_.velocity(p.position[i][verticalAxis]);
+        if (exposure[i] > 0.0 && !p.entrained[i] && u > 0.0)
+        {
+            local.insert(local.end(), {static_cast<double>(p.id[i]),
+                                       p.mass[i] / relaxationTime(p, i), 2.0 * p.radius[i], u});
+        }
+    }
+    const std::vector<double> all = sim.allGather(local);
+    const std::size_t n = all.size() / fields;
+    std::vector<std::size_t> order(n);
+    std::iota(order.begin(), order.end(), std::size_t{0});
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return all[fields * a] < all[fields * b]; });
+    std::vector<double> rate(n), diameter(n), speed(n);
+    for (std::size_t k = 0; k < n; ++k)
+    {
+        rate[k] = all[fields * order[k] + 1];
+        diameter[k] = all[fields * order[k] + 2];
+        speed[k] = all[fields * order[k] + 3];
+    }
+    const double nu = fluid_.kinematicViscosity;
+    const double target = partition.bedForce(fluid_.density, wind_.uStar, planArea_);
+    return std::visit(
+        [&](const auto& law)
+        {
+            // [N] the summed drag at rest in the wind s u_log, as dragOn computes each
+            auto drag = [&](double s)
+            {
+                double sum = 0.0;
+                for (std::size_t k = 0; k < n; ++k)
+                {
+                    const double slip = s * speed[k];
+                    const double reynolds = diameter[k] * slip / nu;
+                    sum += (rate[k] * law.correction(reynolds)) * slip;
+                }
+                return sum;
+            };
+            return DragPartition::solve(drag, target);
+        },
+        drag_);
 }
 
 template class EntrainmentMonitor<2>;

@@ -2,9 +2,12 @@
 //   WindDrag           a force hook: log-law wind (or a flow solver's velocity) at each exposed
 //                      grain's centre, Schiller–Naumann drag; exposure recomputed from a height
 //                      map every exposureInterval steps; a grain that has been entrained is
-//                      always exposed. Sleeping grains keep the drag they fell asleep with; one
-//                      wakes when it becomes exposed or hidden, when u* changes, or (coupled) when
-//                      its drag at rest moves away from the kept one by the sleeping tolerance.
+//                      always exposed. With the profile dragPartition (models/profile/) the
+//                      exposed bed grains feel s u_log, s solved at each exposure update so that
+//                      their drag carries the stress of the air. Sleeping grains keep the drag
+//                      they fell asleep with; one wakes when it becomes exposed or hidden, when u*
+//                      or s changes, or (coupled) when its drag at rest moves away from the kept
+//                      one by the sleeping tolerance.
 //   EntrainmentMonitor records each grain once, at the step its bottom (y - r) first rises above
 //                      the bed surface: time, id, group, position, velocity, take-off speed
 //                      sqrt(u^2 + w^2) and angle atan2(w, u). With freeGrainsOnly, a grain that
@@ -16,6 +19,7 @@
 #include "Wind.H"
 #include "models/DragModels.H"
 #include "models/TurbulenceModels.H"
+#include "models/WindProfiles.H"
 
 #include <algorithm>
 #include <cstdint>
@@ -88,6 +92,23 @@ public:
     const DragModel& dragModel() const { return drag_; }
     const TurbulenceModel& turbulenceModel() const { return turbulence_; }
 
+    // The prescribed wind's profile (wind/profile): logLaw by default; with dragPartition the
+    // bed's plan area planArea [m^2] (Lx d in 2D, Lx Lz in 3D) carries rho_f u*^2
+    // (DragPartition.H).
+    void setProfile(const WindProfile& profile, double planArea);
+    const WindProfile& profile() const { return profile_; }
+    double planArea() const { return planArea_; }
+    // [-] the factor s of the exposed bed grains' wind (1 with logLaw), the solve of the last
+    // exposure update and that of the run's first (both zero-initialised until they happen).
+    double partitionFactor() const { return factor_; }
+    const PartitionSolution& lastPartition() const { return partition_; }
+    const PartitionSolution& firstPartition() const { return firstPartition_; }
+    // dragPartition: the solve for the grains as they are now, with an exposure map made for it;
+    // changes nothing (the wind's first line, before the first step). Collective.
+    PartitionSolution previewPartition(const Simulation<D>& sim) const;
+    // A restart: the solves of the first and the last exposure update of the written run.
+    void restorePartition(const PartitionSolution& first, const PartitionSolution& last);
+
     void setWind(const LogLawWind& wind) { wind_ = wind; }
     const LogLawWind& wind() const { return wind_; }
     // The DEM step of the last exposure update, and a restart's way back to the same state.
@@ -131,6 +152,11 @@ private:
     FluidProperties fluid_;
     DragModel drag_;
     TurbulenceModel turbulence_;
+    WindProfile profile_;
+    double planArea_ = 0.0;    // [m^2] (dragPartition)
+    double factor_ = 1.0;      // [-] s: the exposed bed grains feel s u_log
+    bool partitioned_ = false; // a first solve was made (firstPartition_)
+    PartitionSolution partition_, firstPartition_;
     ExposureMap<D> map_;
     int interval_;
     long lastUpdate_ = -1;
@@ -141,19 +167,25 @@ private:
     // made with every grain asleep and none has woken since (then nothing has moved).
     std::vector<Vec<D>> lastDrag_;
     double appliedUStar_ = -1.0;
-    long mapOfSleepingBed_ = -1; // sleepTransitions() of a map made with every grain asleep
-    bool keptDrags_ = false;     // the last step visited the awake grains only (totalForce)
-    long stillMapOf_ = -1;       // sleepTransitions() when the sleeping grains' map was made
+    double appliedFactor_ = -1.0; // s of the kept drags
+    long mapOfSleepingBed_ = -1;  // sleepTransitions() of a map made with every grain asleep
+    bool keptDrags_ = false;      // the last step visited the awake grains only (totalForce)
+    long stillMapOf_ = -1;        // sleepTransitions() when the sleeping grains' map was made
     std::vector<std::uint8_t> still_;
     std::vector<int> moving_;
     std::vector<double> before_; // the exposure before an update
 
-    void updateExposure(Simulation<D>& sim);
+    // Returns false when the map is kept because nothing moved since it was made.
+    bool updateExposure(Simulation<D>& sim);
+    // dragPartition: the factor s of the grains as they are now (collective).
+    void updatePartition(const Simulation<D>& sim);
+    PartitionSolution solvePartition(const Simulation<D>& sim,
+                                     const std::vector<double>& exposure) const;
     // The drag loops, one instance per drag law and turbulence model (dispatched once per step).
     template <class Law, class Turbulence>
     void applyWith(const Law& law, const Turbulence& turbulence, Simulation<D>& sim);
-    // [N] the drag on grain i: the log law's wind, or the flow's velocity at its centre, plus the
-    // turbulence model's fluctuation.
+    // [N] the drag on grain i: the log law's wind (times s for an exposed bed grain), or the
+    // flow's velocity at its centre, plus the turbulence model's fluctuation.
     template <class Law, class Turbulence>
     Vec<D> dragOn(const Law& law, const Turbulence& turbulence, const Particles<D>& p,
                   std::size_t i, double time) const;

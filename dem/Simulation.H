@@ -90,6 +90,8 @@ public:
     virtual void returnGhostForces(Simulation<D>& sim) = 0;
     // True on every rank if the flag is true on any rank (the rebuild is collective).
     virtual bool anyRank(bool flag) = 0;
+    // Every rank's values, concatenated in rank order, on every rank (collective).
+    virtual std::vector<double> allGather(const std::vector<double>& local) = 0;
 };
 
 struct Energy
@@ -127,6 +129,13 @@ public:
     // Sleeping grains are refused (InputError) with a decomposition over ranks. The next step
     // starts with a rebuild; forces that were valid stay valid.
     void setExchange(GhostExchange<D>* exchange);
+    // Every rank's values concatenated in rank order, on every rank: collective in a decomposed
+    // run, local itself in a serial one. For a figure of all grains that must come out the same
+    // on every rank and rank count (the drag partition's factor, dem/Entrainment.H).
+    std::vector<double> allGather(const std::vector<double>& local) const
+    {
+        return exchange_ ? exchange_->allGather(local) : local;
+    }
 
     // Adds a grain at rest; returns its index. Invalidates forces and the neighbour list.
     std::size_t addGrain(const VecD& x, double radius, double density, Group group = Group::sand);

@@ -16,7 +16,8 @@
 //   bed { ... }              dem::BedParameters (Bed.H)
 //   fluid { density; kinematicViscosity; }                                      kg/m^3, m^2/s
 //   wind { uStar; kappa; roughness; zeroPlaneDepth; dragModel schillerNaumann;
-//          turbulence none; exposureInterval; }    m/s, -, [d], [d], -, -, DEM steps
+//          turbulence none; profile logLaw|dragPartition; exposureInterval; }
+//                                                  m/s, -, [d], [d], -, -, -, DEM steps
 // A model's coefficients sit in <model>Coeffs; in the flat layout of earlier versions they sit
 // in the model's dictionary itself (contact/friction), which still reads (OpenFOAM's
 // optionalSubDict convention); giving a coefficient in both places is an error.
@@ -33,6 +34,7 @@
 #include "models/ContactModels.H"
 #include "models/DragModels.H"
 #include "models/TurbulenceModels.H"
+#include "models/WindProfiles.H"
 
 #include <cstdint>
 
@@ -53,6 +55,7 @@ struct WindSettings
     double zeroPlaneDepth = 0.5;     // [d] p: y0 = surface height - p d (dem::summarise)
     dem::DragModel dragModel;        // wind/dragModel (schillerNaumann: paper eq. 3-4)
     dem::TurbulenceModel turbulence; // wind/turbulence (none: the mean wind)
+    dem::WindProfile profile;        // wind/profile (logLaw: the paper's; prescribed wind only)
     int exposureInterval = 10;       // [DEM steps] between recomputations of the exposed grains
 };
 

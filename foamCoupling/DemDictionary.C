@@ -47,8 +47,8 @@ const Keys bedKeys{"grains",
                    "quench",
                    "seed"};
 const Keys fluidKeys{"density", "kinematicViscosity"};
-const Keys windKeys{"uStar",     "kappa",      "roughness",       "zeroPlaneDepth",
-                    "dragModel", "turbulence", "exposureInterval"};
+const Keys windKeys{"uStar",     "kappa",      "roughness", "zeroPlaneDepth",
+                    "dragModel", "turbulence", "profile",   "exposureInterval"};
 const Keys couplingKeys{"mode",        "interval",      "spinUpTime",
                         "initialFlow", "channelHeight", "maxCourant"};
 const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin",        "sleeping",
@@ -641,6 +641,8 @@ WindSettings readWindSettings(const Foam::dictionary& wind)
     // optional: none, the mean wind, when the key is absent
     w.turbulence =
         readModel<dem::TurbulenceModels>(s, "turbulence", keys, dem::NoTurbulence::typeName);
+    // optional: logLaw, the paper's wind, when the key is absent
+    w.profile = readModel<dem::WindProfiles>(s, "profile", keys, dem::LogLaw::typeName);
     s.checkKeys(keys);
     w.uStar = s.number("uStar");
     w.kappa = s.number("kappa");
@@ -758,6 +760,16 @@ CaseSettings readCaseSettings(const Foam::dictionary& demProperties)
                        "is found, got "
                     << c.numerics.skin;
                 throw dem::InputError("numerics/skin", msg.str());
+            }
+            // The profile shapes the prescribed wind; a solved flow carries its own stress.
+            if (!std::holds_alternative<dem::LogLaw>(c.wind.profile) && c.coupling.coupled())
+            {
+                throw dem::InputError(
+                    "wind/profile", std::string("must be logLaw (or absent) with coupling/mode ") +
+                                        name(c.coupling.mode) + ", got " +
+                                        dem::modelName(c.wind.profile) +
+                                        ": the profile shapes the prescribed wind (coupling/mode "
+                                        "prescribed); a solved flow carries its own stress");
             }
             // A coupled run's ranks exchange with the cells of their own slab: the mesh is
             // decomposed into even slabs.

@@ -105,6 +105,19 @@ void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEven
       << "  \"surfaceHeight\": " << jsonNumber(f.surfaceHeight) << ",\n"
       << "  \"zeroPlane\": " << jsonNumber(f.zeroPlane) << ",\n"
       << "  \"coupling\": \"" << f.coupling << "\"";
+    if (!f.windProfile.empty())
+    {
+        s << ",\n"
+          << "  \"windProfile\": \"" << f.windProfile << "\"";
+    }
+    if (f.partitioned)
+    {
+        s << ",\n"
+          << "  \"grainShare\": " << jsonNumber(f.grainShare) << ",\n"
+          << "  \"dragPartitionFactorStart\": " << jsonNumber(f.partitionFactorStart) << ",\n"
+          << "  \"dragPartitionFactorEnd\": " << jsonNumber(f.partitionFactorEnd) << ",\n"
+          << "  \"logLawDragRatioStart\": " << jsonNumber(f.logLawDragRatioStart);
+    }
     if (f.coupling != "prescribed")
     {
         s << ",\n"

@@ -26,6 +26,15 @@ struct RunFigures
     double zeroPlane = 0.0;      // [m]
     int dimension = 2;
     bool stoppedEarly = false; // -stopAfter reached before endTime
+    // The prescribed wind (written when windProfile is not empty): wind/profile, and with
+    // dragPartition the factor s of the exposed bed grains' wind at the first and the last
+    // exposure update and the log law's own drag on them over rho u*^2 A at the first.
+    std::string windProfile;
+    bool partitioned = false;
+    double grainShare = 1.0;           // [-]
+    double partitionFactorStart = 1.0; // [-]
+    double partitionFactorEnd = 1.0;   // [-]
+    double logLawDragRatioStart = 0.0; // [-]
     // The coupled modes (written when coupling is not "prescribed"):
     std::string coupling = "prescribed";
     int couplingInterval = 0;       // DEM steps per fluid step

@@ -11,6 +11,14 @@ dem::WindDrag<D> caseWindDrag(const CaseSettings& s, double zeroPlane, const dem
     const dem::FluidProperties fluid{s.fluid.density, s.fluid.kinematicViscosity};
     dem::WindDrag<D> drag(wind, fluid, 0.1 * s.smallestDiameter(), s.wind.exposureInterval, box);
     drag.setModels(s.wind.dragModel, s.wind.turbulence); // wind/dragModel, wind/turbulence
+    // wind/profile, with the plan area that carries rho u*^2: Lx d in 2D (the monolayer's
+    // depth d, as in its porosity), Lx Lz in 3D
+    double planArea = box.length[0] * s.particles.diameter;
+    if constexpr (D == 3)
+    {
+        planArea = box.length[0] * box.length[dem::spanwiseAxis];
+    }
+    drag.setProfile(s.wind.profile, planArea);
     return drag;
 }
 
@@ -100,6 +108,22 @@ double Output<D>::restore(dem::Simulation<D>& sim, dem::WindDrag<D>& drag,
     {
         throw dem::BedFileError(restartFolder_ + "/run.dat", "is truncated");
     }
+    if (std::holds_alternative<dem::DragPartition>(drag.profile()))
+    {
+        // The factor in effect when the state was written (it changes only at exposure
+        // updates) and the run's first, so that the continued run repeats the written one.
+        dem::PartitionSolution first, last;
+        in >> tag >> first.factor >> first.target >> first.logLawDrag >> first.drag >>
+            last.factor >> last.target >> last.logLawDrag >> last.drag;
+        if (!in || tag != "dragPartition")
+        {
+            throw dem::BedFileError(restartFolder_ + "/run.dat",
+                                    "holds no drag-partition factor: it was written by a run "
+                                    "with wind/profile logLaw, and the case now says "
+                                    "dragPartition");
+        }
+        drag.restorePartition(first, last);
+    }
     count_ = series;
     lastTime_ = sim.time();
     drag.restoreExposure(sim.particles(), fraction, lastUpdate);
@@ -140,6 +164,14 @@ void Output<D>::writeRestart(const dem::Simulation<D>& whole, const dem::WindDra
     {
         os << grains_.entries()[e].first << ' ' << grains_.entries()[e].second << ' '
            << bonds_.entries()[e].second << '\n';
+    }
+    if (std::holds_alternative<dem::DragPartition>(drag.profile()))
+    {
+        const dem::PartitionSolution& a = drag.firstPartition();
+        const dem::PartitionSolution& b = drag.lastPartition();
+        os << "dragPartition " << a.factor << ' ' << a.target << ' ' << a.logLawDrag << ' '
+           << a.drag << ' ' << b.factor << ' ' << b.target << ' ' << b.logLawDrag << ' ' << b.drag
+           << '\n';
     }
     replaceFile(restartFolder_ + "/run.dat", os.str());
 }

@@ -4,8 +4,19 @@
 #include "SolvedWind.H"
 #include "TextOutput.H"
 
+#include <cmath>
+
 namespace entrain
 {
+
+namespace
+{
+// The log law's own drag on the exposed bed grains over rho u*^2 A (the paper's excess).
+double logLawRatio(const dem::PartitionSolution& p, const dem::DragPartition& profile)
+{
+    return p.target > 0.0 ? p.logLawDrag / (p.target / profile.grainShare()) : std::nan("");
+}
+} // namespace
 
 template <int D> void PrescribedWind<D>::setTimeStep(dem::Simulation<D>& sim, double limit)
 {
@@ -15,10 +26,49 @@ template <int D> void PrescribedWind<D>::setTimeStep(dem::Simulation<D>& sim, do
         sim.setTime(0.0, 0); // the wind starts at t = 0
     }
     Foam::Info << "Wind: log law, u* = " << s_.wind.uStar
-               << " m/s, z0 = " << format(s_.roughnessLength()).c_str() << " m; DEM step "
-               << format(sim.timeStep()).c_str() << " s (" << s_.numerics.timeStepFactor
-               << " of the stable limit " << format(limit).c_str() << " s, stiffness scale "
-               << s_.numerics.stiffnessScale << ")" << Foam::endl;
+               << " m/s, z0 = " << format(s_.roughnessLength()).c_str() << " m";
+    if (partitioned())
+    {
+        // The factor of the grains as they lie now: the first exposure update's (a restart: the
+        // one in effect when the state was written).
+        const dem::PartitionSolution p =
+            restart_ ? drag_->lastPartition() : drag_->previewPartition(sim);
+        const auto& profile = std::get<dem::DragPartition>(s_.wind.profile);
+        Foam::Info << "; drag partition (grain share " << profile.grainShare()
+                   << "): the exposed bed grains feel " << format(p.factor, 6).c_str() << " of it"
+                   << (restart_ ? " (restarted)" : "") << "; the log law's own drag on them is "
+                   << format(logLawRatio(p, profile), 4).c_str() << " rho u*^2 A";
+    }
+    Foam::Info << "; DEM step " << format(sim.timeStep()).c_str() << " s ("
+               << s_.numerics.timeStepFactor << " of the stable limit " << format(limit).c_str()
+               << " s, stiffness scale " << s_.numerics.stiffnessScale << ")" << Foam::endl;
+}
+
+template <int D> void PrescribedWind<D>::addFigures(RunFigures& f, const Ranks<D>&)
+{
+    f.windProfile = dem::modelName(s_.wind.profile);
+    if (partitioned())
+    {
+        const auto& profile = std::get<dem::DragPartition>(s_.wind.profile);
+        f.partitioned = true;
+        f.grainShare = profile.grainShare();
+        f.partitionFactorStart = drag_->firstPartition().factor;
+        f.partitionFactorEnd = drag_->lastPartition().factor;
+        f.logLawDragRatioStart = logLawRatio(drag_->firstPartition(), profile);
+    }
+}
+
+template <int D> void PrescribedWind<D>::report() const
+{
+    if (partitioned())
+    {
+        const dem::PartitionSolution& a = drag_->firstPartition();
+        const dem::PartitionSolution& b = drag_->lastPartition();
+        Foam::Info << "Drag partition: the exposed bed grains felt " << format(a.factor, 6).c_str()
+                   << " of the log law at the start and " << format(b.factor, 6).c_str()
+                   << " at the end (their drag " << format(b.drag / b.target, 6).c_str()
+                   << " of grainShare rho u*^2 A at the last exposure update)" << Foam::endl;
+    }
 }
 
 template <int D>

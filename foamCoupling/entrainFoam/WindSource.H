@@ -65,22 +65,29 @@ public:
     virtual std::string outputs() const { return "takeoff.csv and summary.json"; }
 };
 
-// The paper's log law (eq. 11) over the bed's zero plane: the drag's own wind.
+// The paper's log law (eq. 11) over the bed's zero plane: the drag's own wind, shaped by the
+// profile wind/profile (logLaw, or dragPartition: the exposed bed grains share rho u*^2 A).
 template <int D> class PrescribedWind : public WindSource<D>
 {
 public:
     explicit PrescribedWind(const CaseSettings& s) : s_(s) {}
-    void attach(dem::Simulation<D>&, const dem::BedSummary&, dem::WindDrag<D>&,
+    void attach(dem::Simulation<D>&, const dem::BedSummary&, dem::WindDrag<D>& drag,
                 bool restart) override
     {
+        drag_ = &drag;
         restart_ = restart;
     }
     // The DEM step is numerics/timeStepFactor of the limit; the wind starts at t = 0.
     void setTimeStep(dem::Simulation<D>& sim, double limit) override;
+    // The profile, and with dragPartition its factor at the first and the last exposure update.
+    void addFigures(RunFigures& f, const Ranks<D>& ranks) override;
+    void report() const override;
 
 private:
     const CaseSettings& s_;
+    const dem::WindDrag<D>* drag_ = nullptr;
     bool restart_ = false;
+    bool partitioned() const { return std::holds_alternative<dem::DragPartition>(s_.wind.profile); }
 };
 
 // The wind source of coupling/mode: prescribed, oneWay or twoWay. spinUpOnly (-spinUpOnly)

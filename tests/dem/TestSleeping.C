@@ -286,6 +286,7 @@ public:
     void updateGhosts(Simulation<2>&) override {}
     void returnGhostForces(Simulation<2>&) override {}
     bool anyRank(bool flag) override { return flag; }
+    std::vector<double> allGather(const std::vector<double>& local) override { return local; }
 };
 } // namespace
 
