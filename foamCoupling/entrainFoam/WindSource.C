@@ -66,8 +66,10 @@ template <int D> void PrescribedWind<D>::report() const
         const dem::PartitionSolution& b = drag_->lastPartition();
         Foam::Info << "Drag partition: the exposed bed grains felt " << format(a.factor, 6).c_str()
                    << " of the log law at the start and " << format(b.factor, 6).c_str()
-                   << " at the end (their drag " << format(b.drag / b.target, 6).c_str()
-                   << " of grainShare rho u*^2 A at the last exposure update)" << Foam::endl;
+                   << " at the end (at its last exposure update their drag at rest matched "
+                      "grainShare rho u*^2 A to a relative "
+                   << format(b.target > 0.0 ? b.drag / b.target - 1.0 : 0.0, 2).c_str() << ")"
+                   << Foam::endl;
     }
 }
 

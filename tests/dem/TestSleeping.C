@@ -145,6 +145,64 @@ TEST(Sleeping, BedUnderAGentleWindSleepsWithTheDragAndExposureOfTheAwakeBed)
               << dragAwake << " N awake), " << exposed << " grains exposed\n";
 }
 
+TEST(Sleeping, DragPartitionWakesTheGrainsInTheWindWhenItsFactorChanges)
+{
+    // With wind/profile dragPartition a sleeping grain keeps a drag made with the factor s of its
+    // last awake step; a change of s wakes every sleeping grain that feels the wind (as a change
+    // of u* does), so the sleeping bed follows the awake one under the same partitioned wind.
+    Simulation<2> awake = smallBed();
+    Simulation<2> sleeping = smallBed();
+    sleeping.setSleeping(sleepingOn());
+    double surface = 0.0;
+    for (std::size_t i = 0; i < awake.particles().size(); ++i)
+    {
+        surface = std::max(surface, awake.particles().position[i][verticalAxis]);
+    }
+    // u* = 0.3 m/s: the log law would lift grains; partitioned it is far below the threshold.
+    const LogLawWind wind{0.3, 0.4, diameter / 30.0, surface - radius};
+    const double area = awake.box().length[0] * diameter;
+    auto share = [](double g)
+    { return DragPartition::read(MapCoefficients("wind").set("grainShare", g)); };
+    WindDrag<2> awakeDrag(wind, FluidProperties{}, 0.1 * diameter, 10, awake.box());
+    WindDrag<2> sleepingDrag(wind, FluidProperties{}, 0.1 * diameter, 10, sleeping.box());
+    awakeDrag.setProfile(share(1.0), area);
+    sleepingDrag.setProfile(share(1.0), area);
+    awake.addForceHook([&](Simulation<2>& sm) { awakeDrag.apply(sm); });
+    sleeping.addForceHook([&](Simulation<2>& sm) { sleepingDrag.apply(sm); });
+    awake.run(calmSteps);
+    sleeping.run(calmSteps);
+    const auto& p = sleeping.particles();
+    auto inTheWindAsleep = [&]
+    {
+        int n = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            n += sleeping.asleep(i) && WindDrag<2>::feelsWind(p, i);
+        }
+        return n;
+    };
+    const double n = static_cast<double>(p.size());
+    const int asleepInWind = inTheWindAsleep();
+    std::cout << "asleep " << sleeping.sleepingGrains() / n << ", of them in the wind "
+              << asleepInWind << "; s = " << sleepingDrag.partitionFactor() << " (awake bed "
+              << awakeDrag.partitionFactor() << "), max distance "
+              << maxDistance(awake, sleeping) / diameter << " d\n";
+    EXPECT_GT(sleeping.sleepingGrains() / n, 0.5);
+    EXPECT_LT(sleepingDrag.partitionFactor(), 0.2);
+    EXPECT_NEAR(sleepingDrag.partitionFactor() / awakeDrag.partitionFactor(), 1.0, 1e-6);
+    EXPECT_LT(maxDistance(awake, sleeping), 1e-5 * diameter);
+    EXPECT_NEAR(sleepingDrag.totalForce(sleeping)[0] / awakeDrag.totalForce(awake)[0], 1.0, 1e-4);
+    ASSERT_GT(asleepInWind, 0) << "no grain in the wind fell asleep: nothing to wake";
+    // Half the share: s changes at the next exposure update, and every grain in the wind wakes.
+    const double before = sleepingDrag.partitionFactor();
+    sleepingDrag.setProfile(share(0.5), area);
+    const long wakeUps = sleeping.wakeUps();
+    sleeping.run(10);
+    EXPECT_LT(sleepingDrag.partitionFactor(), 0.8 * before);
+    EXPECT_EQ(inTheWindAsleep(), 0);
+    EXPECT_GE(sleeping.wakeUps() - wakeUps, asleepInWind);
+}
+
 TEST(Sleeping, DroppedGrainWakesItsNeighboursAndBouncesAsOnTheAwakeBed)
 {
     Simulation<2> sleeping = smallBed();

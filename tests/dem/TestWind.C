@@ -206,3 +206,210 @@ TYPED_TEST(WindTest, FreeGrainsOnlyCountsABondedGrainOnceItsBondIsBroken)
         }
     }
 }
+
+namespace
+{
+// A row of n fixed grains at rest in a box Lx = 20 d (Lz = 4 d in 3D), no gravity, 2 d apart so
+// that each owns its own columns (all exposed), at the heights (2 + 0.37 k) d above the zero
+// plane y = 0.
+template <int D> Simulation<D> rowOfGrains(int n, double lx = 20 * diameter)
+{
+    EngineSettings<D> s;
+    s.gravity.setZero();
+    Simulation<D> sim(box<D>(lx, 40 * diameter, 4 * diameter), ContactParameters{}, s);
+    for (int k = 0; k < n; ++k)
+    {
+        sim.addGrain(vec<D>((1 + 2 * k) * diameter, (2 + 0.37 * k) * diameter, 2 * diameter),
+                     radius, density);
+        sim.fixGrain(k);
+    }
+    sim.setTimeStep(0.2 * sim.criticalTimeStep());
+    return sim;
+}
+
+template <int D> double planArea(const Box<D>& b)
+{
+    return D == 2 ? b.length[0] * diameter : b.length[0] * b.length[D - 1];
+}
+
+DragPartition partition(double grainShare)
+{
+    return DragPartition::read(
+        MapCoefficients("wind/dragPartitionCoeffs").set("grainShare", grainShare));
+}
+
+// [N] Schiller–Naumann drag on a grain at rest in the wind u [m/s] (paper eq. 3-4)
+double dragAtRest(double u)
+{
+    const FluidProperties f;
+    return grainMass() * u / drag::relaxationTime(density, diameter, f) *
+           drag::schillerNaumann(diameter * u / f.kinematicViscosity);
+}
+} // namespace
+
+// Drag partition (models/profile/DragPartition.H): the exposed grains of a bed at rest carry
+// grainShare rho u*^2 A between them, to round-off, in the nonlinear range of Schiller–Naumann
+// (Re 3-6 at the solution).
+TYPED_TEST(WindTest, DragPartitionBedGrainsCarryTheStressOfTheAir)
+{
+    constexpr int D = TypeParam::value;
+    const int n = 10;
+    const LogLawWind wind{0.5, 0.4, diameter / 30.0, 0.0};
+    const FluidProperties fluid;
+    for (const double share : {1.0, 0.5})
+    {
+        auto sim = rowOfGrains<D>(n);
+        const double area = planArea(sim.box());
+        WindDrag<D> dragHook(wind, fluid, 0.1 * diameter, 10, sim.box());
+        dragHook.setProfile(partition(share), area);
+        sim.addForceHook([&](Simulation<D>& s) { dragHook.apply(s); });
+        sim.step();
+        const auto& p = sim.particles();
+        double sum = 0.0, logLaw = 0.0, largestRe = 0.0, smallestRe = HUGE_VAL;
+        const double factor = dragHook.partitionFactor();
+        for (int k = 0; k < n; ++k)
+        {
+            ASSERT_GT(p.exposure[k], 0.0);
+            sum += p.force[k][0];
+            const double u = wind.velocity(p.position[k][verticalAxis]);
+            logLaw += dragAtRest(u);
+            // each grain feels the drag of s u_log at its centre
+            EXPECT_NEAR(p.force[k][0] / dragAtRest(factor * u), 1.0, 1e-13);
+            EXPECT_EQ(p.force[k][verticalAxis], 0.0);
+            const double re = diameter * factor * u / fluid.kinematicViscosity;
+            largestRe = std::max(largestRe, re);
+            smallestRe = std::min(smallestRe, re);
+        }
+        const double target = share * fluid.density * wind.uStar * wind.uStar * area;
+        EXPECT_GT(logLaw, 2 * target);         // the paper's drag takes more than the air gives ...
+        EXPECT_NEAR(sum / target, 1.0, 1e-12); // ... the partitioned drag exactly what it gives
+        EXPECT_GT(smallestRe, 1.0);            // (above Schiller–Naumann's step at Re = 1)
+        EXPECT_NEAR(dragHook.lastPartition().logLawDrag / logLaw, 1.0, 1e-12);
+        EXPECT_EQ(dragHook.firstPartition().factor, factor);
+        EXPECT_LT(dragHook.lastPartition().evaluations, 20);
+        std::cout << "    " << D << "D, grain share " << share << ": s = " << factor << ", log law "
+                  << logLaw / target << " of the target, sum - target " << sum / target - 1
+                  << " relative, Re " << smallestRe << " to " << largestRe << ", "
+                  << dragHook.lastPartition().evaluations << " evaluations\n";
+    }
+}
+
+// When the log law's own drag of the exposed grains is below grainShare rho u*^2 A (one grain
+// under a wide box), s = 1: the grain feels the log law.
+TYPED_TEST(WindTest, DragPartitionLeavesTheLogLawWhenItCarriesLessThanTheAir)
+{
+    constexpr int D = TypeParam::value;
+    const LogLawWind wind{0.5, 0.4, diameter / 30.0, 0.0};
+    auto sim = rowOfGrains<D>(1, 200 * diameter);
+    const double area = planArea(sim.box());
+    WindDrag<D> dragHook(wind, FluidProperties{}, 0.1 * diameter, 10, sim.box());
+    dragHook.setProfile(partition(1.0), area);
+    sim.addForceHook([&](Simulation<D>& s) { dragHook.apply(s); });
+    sim.step();
+    const double logLaw = dragAtRest(wind.velocity(sim.particles().position[0][verticalAxis]));
+    const double target = FluidProperties{}.density * wind.uStar * wind.uStar * area;
+    EXPECT_LT(logLaw, target);
+    EXPECT_EQ(dragHook.partitionFactor(), 1.0);
+    EXPECT_NEAR(sim.particles().force[0][0] / logLaw, 1.0, 1e-13);
+}
+
+// An entrained grain flies above the roughness layer: it feels the unreduced log law at its
+// height, and it is not counted in the bed's balance.
+TYPED_TEST(WindTest, DragPartitionLeavesEntrainedGrainsInTheFullLogLaw)
+{
+    constexpr int D = TypeParam::value;
+    const int n = 10;
+    const LogLawWind wind{0.5, 0.4, diameter / 30.0, 0.0};
+    auto sim = rowOfGrains<D>(n);
+    const auto flying =
+        sim.addGrain(vec<D>(4 * diameter, 12 * diameter, 2 * diameter), radius, density);
+    sim.fixGrain(flying);
+    sim.particles().entrained[flying] = 1;
+    const double area = planArea(sim.box());
+    WindDrag<D> dragHook(wind, FluidProperties{}, 0.1 * diameter, 10, sim.box());
+    dragHook.setProfile(partition(1.0), area);
+    sim.addForceHook([&](Simulation<D>& s) { dragHook.apply(s); });
+    sim.step();
+    const auto& p = sim.particles();
+    const double full = dragAtRest(wind.velocity(12 * diameter));
+    EXPECT_LT(dragHook.partitionFactor(), 0.5);
+    EXPECT_NEAR(p.force[flying][0] / full, 1.0, 1e-13);
+    double bed = 0.0;
+    for (int k = 0; k < n; ++k)
+    {
+        bed += p.force[k][0];
+    }
+    const double target = FluidProperties{}.density * wind.uStar * wind.uStar * area;
+    EXPECT_NEAR(bed / target, 1.0, 1e-12);
+}
+
+// logLaw, the default, is the paper's wind: the same forces as a drag without a profile set.
+TYPED_TEST(WindTest, LogLawProfileIsThePapersWind)
+{
+    constexpr int D = TypeParam::value;
+    const LogLawWind wind{0.5, 0.4, diameter / 30.0, 0.0};
+    auto plain = rowOfGrains<D>(10);
+    auto logLaw = rowOfGrains<D>(10);
+    WindDrag<D> plainHook(wind, FluidProperties{}, 0.1 * diameter, 10, plain.box());
+    WindDrag<D> logLawHook(wind, FluidProperties{}, 0.1 * diameter, 10, logLaw.box());
+    logLawHook.setProfile(LogLaw{}, planArea(logLaw.box()));
+    plain.addForceHook([&](Simulation<D>& s) { plainHook.apply(s); });
+    logLaw.addForceHook([&](Simulation<D>& s) { logLawHook.apply(s); });
+    plain.step();
+    logLaw.step();
+    EXPECT_EQ(logLawHook.partitionFactor(), 1.0);
+    for (int k = 0; k < 10; ++k)
+    {
+        EXPECT_EQ(plain.particles().force[k][0], logLaw.particles().force[k][0]);
+        const double u = wind.velocity(plain.particles().position[k][verticalAxis]);
+        EXPECT_NEAR(plain.particles().force[k][0] / dragAtRest(u), 1.0, 1e-13);
+    }
+}
+
+// The solve itself, on sums of known shape: a linear one (Stokes drag: exact in one step), a
+// power law between 1 and 1.687, and a sum with a step (the root lies in the step).
+TEST(DragPartitionSolve, FindsTheFactorOfKnownSums)
+{
+    const auto linear = DragPartition::solve([](double s) { return 8.0 * s; }, 2.0);
+    EXPECT_NEAR(linear.factor, 0.25, 1e-15);
+    EXPECT_EQ(linear.logLawDrag, 8.0);
+    EXPECT_NEAR(linear.drag, 2.0, 2e-14);
+    auto power = [](double s) { return 3.0 * s + 5.0 * std::pow(s, 1.687); };
+    for (double target : {1e-6, 0.1, 2.0, 7.9})
+    {
+        const auto r = DragPartition::solve(power, target);
+        EXPECT_NEAR(r.drag / target, 1.0, 1e-14) << target;
+        EXPECT_NEAR(power(r.factor) / target, 1.0, 1e-14) << target;
+        EXPECT_LT(r.evaluations, 12) << target;
+    }
+    EXPECT_EQ(DragPartition::solve(power, 8.0).factor, 1.0);  // the sum at s = 1 is 8
+    EXPECT_EQ(DragPartition::solve(power, 20.0).factor, 1.0); // below the target: s = 1
+    EXPECT_EQ(DragPartition::solve(power, 0.0).factor, 1.0);  // no wind
+    // a step from 1 to 1.15 at s = 0.5 (Schiller–Naumann's at Re = 1): a target inside it
+    const auto step = [](double s) { return s * (s < 0.5 ? 1.0 : 1.15); };
+    const auto r = DragPartition::solve(step, 0.52);
+    EXPECT_NEAR(r.factor, 0.5, 1e-13);
+    EXPECT_LT(r.evaluations, 205);
+}
+
+TEST(DragPartitionCoefficients, GrainShareIsOneByDefaultAndInZeroToOne)
+{
+    EXPECT_EQ(DragPartition::read(MapCoefficients("wind/dragPartitionCoeffs")).grainShare(), 1.0);
+    EXPECT_EQ(partition(0.3).grainShare(), 0.3);
+    for (double bad : {0.0, -0.1, 1.0 + 1e-12})
+    {
+        try
+        {
+            partition(bad);
+            FAIL() << "grainShare " << bad << " accepted";
+        }
+        catch (const InputError& e)
+        {
+            EXPECT_EQ(e.key(), "wind/dragPartitionCoeffs/grainShare");
+            EXPECT_NE(std::string(e.what()).find("(0, 1]"), std::string::npos) << e.what();
+        }
+    }
+    EXPECT_EQ(WindProfiles::names(), (std::vector<std::string>{"logLaw", "dragPartition"}));
+    EXPECT_EQ(WindProfiles::keysOf("dragPartition"), std::vector<std::string>{"grainShare"});
+    EXPECT_TRUE(WindProfiles::keysOf("logLaw").empty());
+}

@@ -50,7 +50,8 @@ set_tests_properties(foam.errors.makeBed PROPERTIES
 set(_errorsDictionary
     missingKey misspeltKey misspeltModel bogusModels flatLayout wrongType negativeStiffness zeroStiffness
     negativeDensity zeroDiameter dampingRatioOne negativeFriction timeStepAboveLimit
-    sleepingNegativeSpeed sleepingNotASwitch
+    sleepingNegativeSpeed sleepingNotASwitch grainShareZero grainShareAboveOne grainShareMisspelt
+    profileCoupled
     settleTimeStepAboveLimit crustTooThick notANumber infinity emptyBed corruptedBed otherDiameter
     otherCutHeight)
 set(_errorsEntrainFoamOnly missingBed endTimeZero endTimeNegative stopAfterNegative twoWay

@@ -4,6 +4,7 @@
 // and a crust breaks the same number of bonds.
 #include "Bed.H"
 #include "Decomposition.H"
+#include "Entrainment.H"
 #include "Error.H"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <set>
 
@@ -420,6 +422,104 @@ TEST(DecompositionCrust, SameBondsBreakAsSerial)
     EXPECT_EQ(broken, reference.bondsBroken());
     EXPECT_EQ(intact, reference.intactBonds());
     EXPECT_TRUE(parallelIntact == serialIntact);
+}
+
+// (d) The drag-partition wind (wind/profile dragPartition): its factor s is solved over every
+// rank's exposed grains, gathered in the order of their ids, so it is the same on every rank and
+// the same as serially, to the last bit while the grains are the same. A row of fixed grains at
+// rest at 40 heights across the rank borders: at every exposure update the factor equals the
+// serial one exactly, and the drag summed over the ranks is rho u*^2 A to 1e-12. Then the shaken
+// lattice under the same wind: the first factor is the serial one exactly, and after 1000 steps
+// (round-off grown through the collisions) to 1e-9.
+TYPED_TEST(DecompositionTest, DragPartitionFactorIsTheSameOnEveryRankAndAsSerial)
+{
+    constexpr int D = TypeParam::value;
+    const LogLawWind wind{0.5, 0.4, d / 30.0, 0.0};
+    const FluidProperties fluid;
+    const DragPartition profile =
+        DragPartition::read(MapCoefficients("wind/dragPartitionCoeffs").set("grainShare", 1.0));
+    auto area = [](const Box<D>& b)
+    { return D == 2 ? b.length[0] * d : b.length[0] * b.length[D - 1]; };
+    auto attach = [&](Simulation<D>& sim, std::unique_ptr<WindDrag<D>>& drag)
+    {
+        drag = std::make_unique<WindDrag<D>>(wind, fluid, 0.1 * d, 10, sim.box());
+        drag->setProfile(profile, area(sim.box()));
+        WindDrag<D>* hook = drag.get();
+        sim.addForceHook([hook](Simulation<D>& s) { hook->apply(s); });
+    };
+    auto sameOnEveryRank = [](double x)
+    {
+        double lowest = x, highest = x;
+        MPI_Allreduce(MPI_IN_PLACE, &lowest, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+        MPI_Allreduce(MPI_IN_PLACE, &highest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+        return lowest == highest;
+    };
+
+    // The row: 40 grains 1.5 d apart in x (each exposed), heights 2 d to 7 d.
+    const int n = 40;
+    EngineSettings<D> s;
+    s.gravity.setZero();
+    s.stiffnessScale = stiffnessScale;
+    Simulation<D> row(box<D>(n * 1.5 * d, 30 * d, 4 * d), ContactParameters{}, s);
+    for (int k = 0; k < n; ++k)
+    {
+        row.addGrain(vec<D>((k + 0.5) * 1.5 * d, (2 + 5.0 * ((k * 7) % n) / n) * d, 2 * d), 0.5 * d,
+                     density);
+        row.fixGrain(k);
+    }
+    row.setTimeStep(0.2 * row.criticalTimeStep());
+    Simulation<D> serialRow = row;
+    std::unique_ptr<WindDrag<D>> serialDrag, parallelDrag;
+    attach(serialRow, serialDrag);
+    attach(row, parallelDrag);
+    Decomposition<D> rowParts(row, MPI_COMM_WORLD);
+    const double target = fluid.density * wind.uStar * wind.uStar * area(row.box());
+    for (int update = 0; update < 3; ++update)
+    {
+        serialRow.run(10);
+        row.run(10);
+        double sum = parallelDrag->totalForce(row)[0];
+        MPI_Allreduce(MPI_IN_PLACE, &sum, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+        EXPECT_EQ(parallelDrag->partitionFactor(), serialDrag->partitionFactor());
+        EXPECT_TRUE(sameOnEveryRank(parallelDrag->partitionFactor()));
+        EXPECT_NEAR(sum / target, 1.0, 1e-12);
+        EXPECT_NEAR(serialDrag->totalForce(serialRow)[0] / target, 1.0, 1e-12);
+        if (update == 0 && worldRank() == 0)
+        {
+            std::cout << "    " << worldSize() << " ranks, " << D
+                      << "D row: s = " << parallelDrag->partitionFactor() << " (serially "
+                      << serialDrag->partitionFactor() << "), drag summed over the ranks "
+                      << sum / target << " rho u*^2 A, " << row.ownedGrains()
+                      << " grains on rank 0\n";
+        }
+    }
+    EXPECT_LT(serialDrag->partitionFactor(), 0.5);
+
+    // The shaken lattice: grains in motion, colliding across the borders.
+    auto lattice = D == 2 ? shakenLattice<D>(25, 12, 1) : shakenLattice<D>(13, 4, 4);
+    Simulation<D> serialLattice = lattice;
+    std::unique_ptr<WindDrag<D>> serialLatticeDrag, latticeDrag;
+    attach(serialLattice, serialLatticeDrag);
+    attach(lattice, latticeDrag);
+    Decomposition<D> latticeParts(lattice, MPI_COMM_WORLD);
+    serialLattice.step();
+    lattice.step();
+    EXPECT_EQ(latticeDrag->firstPartition().factor, serialLatticeDrag->firstPartition().factor);
+    EXPECT_LT(serialLatticeDrag->firstPartition().factor, 1.0);
+    serialLattice.run(999);
+    lattice.run(999);
+    const double serialFactor = serialLatticeDrag->partitionFactor();
+    const double parallelFactor = latticeDrag->partitionFactor();
+    EXPECT_TRUE(sameOnEveryRank(parallelFactor));
+    EXPECT_NEAR(parallelFactor / serialFactor, 1.0, 1e-9);
+    if (worldRank() == 0)
+    {
+        std::cout << "    " << worldSize() << " ranks, " << D
+                  << "D lattice: s = " << serialLatticeDrag->firstPartition().factor
+                  << " at the start (the same), " << parallelFactor
+                  << " after 1000 steps (serially " << serialFactor << ", relative difference "
+                  << parallelFactor / serialFactor - 1 << ")\n";
+    }
 }
 
 // A slab narrower than one neighbour cutoff is refused with the reason.

@@ -42,22 +42,23 @@ PartitionSolution DragPartition::solve(const std::function<double(double)>& drag
     constexpr double tolerance = 1e-14;
     // The bracket [lo, hi] with drag(lo) < target < drag(hi), in x = ln s, y = ln(drag / target).
     double hi = 0.0, yHi = std::log(r.logLawDrag / target);
-    double lo = std::log(target / r.logLawDrag), dragLo = evaluate(target / r.logLawDrag);
+    double sLo = target / r.logLawDrag, lo = std::log(sLo), dragLo = evaluate(sLo);
     while (!(dragLo < target)) // (only for a correction that decreases somewhere)
     {
         if (std::abs(dragLo - target) <= tolerance * target)
         {
-            r.factor = std::exp(lo);
+            r.factor = sLo;
             r.drag = dragLo;
             return r;
         }
         hi = lo;
         yHi = std::log(dragLo / target);
-        lo -= std::log(2.0);
-        dragLo = evaluate(std::exp(lo));
+        sLo *= 0.5;
+        lo = std::log(sLo);
+        dragLo = evaluate(sLo);
     }
     double yLo = dragLo > 0.0 ? std::log(dragLo / target) : -745.0; // (ln of the least double)
-    double bestS = std::exp(lo), bestDrag = dragLo;
+    double bestS = sLo, bestDrag = dragLo;
     int side = 0; // which end moved last: -1 lo, +1 hi (Illinois: halve the other end's y)
     for (int k = 0; k < 200 && hi - lo > tolerance; ++k)
     {
