@@ -124,9 +124,11 @@ void WindDrag<D>::restoreExposure(Particles<D>& p, const std::vector<double>& fr
 
 template <int D> void WindDrag<D>::setProfile(const WindProfile& profile, double planArea)
 {
-    if (std::holds_alternative<DragPartition>(profile))
+    if (std::holds_alternative<DragPartition>(profile) && !(planArea > 0.0 && planArea < HUGE_VAL))
     {
-        requirePositive("wind/profile", planArea); // (the bed's plan area)
+        throw InputError("wind/profile", "dragPartition needs the bed's plan area, a finite "
+                                         "number > 0 [m^2], got " +
+                                             std::to_string(planArea));
     }
     profile_ = profile;
     planArea_ = planArea;

@@ -99,7 +99,7 @@ public:
     const WindProfile& profile() const { return profile_; }
     double planArea() const { return planArea_; }
     // [-] the factor s of the exposed bed grains' wind (1 with logLaw), the solve of the last
-    // exposure update and that of the run's first (both zero-initialised until they happen).
+    // exposure update and that of the run's first (the defaults, s = 1, until they happen).
     double partitionFactor() const { return factor_; }
     const PartitionSolution& lastPartition() const { return partition_; }
     const PartitionSolution& firstPartition() const { return firstPartition_; }

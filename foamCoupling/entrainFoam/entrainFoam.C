@@ -17,7 +17,8 @@
 //   -parallel      under mpirun -np N: the DEM in slabs over the N ranks, the coupled modes on
 //                  the mesh decomposed into the same slabs; one set of outputs (docs/parallel.md)
 //
-// coupling/mode prescribed is the paper's log-law wind; oneWay and twoWay solve the wind above the
+// coupling/mode prescribed is the paper's log-law wind (wind/profile logLaw, or dragPartition: the
+// exposed bed grains share the stress of the air); oneWay and twoWay solve the wind above the
 // bed with OpenFOAM (SolvedWind.H, docs/coupling.md). Every mode runs through the one time loop
 // below, with the wind behind WindSource (WindSource.H).
 
