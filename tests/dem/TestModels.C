@@ -8,6 +8,7 @@
 #include "models/ContactModels.H"
 #include "models/DragModels.H"
 #include "models/TurbulenceModels.H"
+#include "models/WindProfiles.H"
 
 #include <gtest/gtest.h>
 
@@ -77,6 +78,10 @@ TEST(Models, EachModelDeclaresTheKeysItReads)
     ParallelBond::read(bond);
     EXPECT_EQ(bond.read, BondModels::keysOf("parallelBond"));
     EXPECT_TRUE(DragModels::keysOf("schillerNaumann").empty());
+    Recording partition("w");
+    partition.set("grainShare", 0.7);
+    DragPartition::read(partition);
+    EXPECT_EQ(partition.read, WindProfiles::keysOf("dragPartition"));
     EXPECT_TRUE(ContactModels::keysOf("bogus").empty());
 }
 
@@ -86,6 +91,7 @@ TEST(Models, TablesListTheirModels)
     EXPECT_EQ(BondModels::names(), std::vector<std::string>{"parallelBond"});
     EXPECT_EQ(DragModels::names(), std::vector<std::string>{"schillerNaumann"});
     EXPECT_EQ(TurbulenceModels::names(), std::vector<std::string>{"none"});
+    EXPECT_EQ(WindProfiles::names(), (std::vector<std::string>{"logLaw", "dragPartition"}));
 }
 
 TEST(Models, AnUnknownNameNamesTheKeyAndTheValidModels)

@@ -409,7 +409,6 @@ TEST(DragPartitionCoefficients, GrainShareIsOneByDefaultAndInZeroToOne)
             EXPECT_NE(std::string(e.what()).find("(0, 1]"), std::string::npos) << e.what();
         }
     }
-    EXPECT_EQ(WindProfiles::names(), (std::vector<std::string>{"logLaw", "dragPartition"}));
     EXPECT_EQ(WindProfiles::keysOf("dragPartition"), std::vector<std::string>{"grainShare"});
     EXPECT_TRUE(WindProfiles::keysOf("logLaw").empty());
 }
