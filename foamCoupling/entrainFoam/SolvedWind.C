@@ -632,7 +632,12 @@ template <int D> void SolvedWind<D>::writeProfile()
 template <int D> void SolvedWind<D>::drivePorousFlow(dem::Simulation<D>& sim, const Ranks<D>& ranks)
 {
     (void)ranks;
-    largestSolidFraction_ = exchange_->mapSolids(sim.particles(), sim.ownedGrains());
+    // (a restart's fluid fraction is the one written with its state, mapped at the start of the
+    // last step: the next step's d(alpha)/dt needs it as it was)
+    if (!restart_)
+    {
+        largestSolidFraction_ = exchange_->mapSolids(sim.particles(), sim.ownedGrains());
+    }
     WindFlow& flow = *flow_;
     const double area = Foam::gSum(flow.bed().magSf());
     const double uStar = s_.wind.uStar;
