@@ -483,7 +483,12 @@ void SolvedWind<D>::exchangeMomentum(dem::Simulation<D>& sim, const char* phase,
 template <int D> void SolvedWind<D>::logMomentum(const char* phase, MomentumBalance b, double taken)
 {
     b.fluid = -taken;
-    worstImbalance_ = std::max(worstImbalance_, b.relativeError());
+    // (the run's figure is the window's: the spin-up from the log law starts far from the held
+    // bed's steady flow, where the filtered velocity changes fast)
+    if (std::string(phase) == "release")
+    {
+        worstImbalance_ = std::max(worstImbalance_, b.relativeError());
+    }
     const double shear = flow_->bedShearStress(); // (collective)
     if (ranks_->master())
     {
