@@ -103,7 +103,7 @@ WindFlow::WindFlow(Foam::Time& runTime, bool porous)
                                         IOobject::NO_READ, IOobject::NO_WRITE),
                                mesh_, dimensionedScalar("zero", dimless / dimTime, 0.0),
                                zeroGradientFvPatchScalarField::typeName));
-        carried_.reset(new volVectorField(
+        grainDrag_.reset(new volVectorField(
             IOobject("grainDrag", runTime.timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE),
             mesh_, dimensionedVector("zero", dimAcceleration, Zero),
             zeroGradientFvPatchVectorField::typeName));
@@ -263,7 +263,7 @@ void WindFlow::solvePorous()
     using namespace Foam;
     const volScalarField& alpha = *alpha_;
     const volScalarField& K = *dragCoefficient_;
-    volVectorField& taken = *carried_;
+    volVectorField& taken = *grainDrag_;
     const dimensionedVector bodyForce("bodyForce", dimAcceleration, vector(bodyForce_, 0, 0));
     *alphaPhi_ = fvc::interpolate(alpha) * phi_;
     while (pimple_.loop())

@@ -65,7 +65,7 @@ public:
     Foam::volScalarField& fluidFraction() { return *alpha_; }
     const Foam::volScalarField& fluidFraction() const { return *alpha_; }
     Foam::volScalarField& dragCoefficient() { return *dragCoefficient_; }
-    const Foam::volVectorField& grainDrag() const { return *carried_; }
+    const Foam::volVectorField& grainDrag() const { return *grainDrag_; }
     // [m^3] the fluid's volume, sum of alpha V over the cells (all ranks)
     double fluidVolume() const;
 
@@ -120,7 +120,7 @@ private:
     Foam::autoPtr<Foam::volScalarField> alpha_;
     Foam::autoPtr<Foam::surfaceScalarField> alphaPhi_;
     Foam::autoPtr<Foam::volScalarField> dragCoefficient_;
-    Foam::autoPtr<Foam::volVectorField> carried_;
+    Foam::autoPtr<Foam::volVectorField> grainDrag_;
     using PhaseTurbulence =
         Foam::PhaseIncompressibleTurbulenceModel<Foam::singlePhaseTransportModel>;
     Foam::autoPtr<PhaseTurbulence> phaseTurbulence_;
