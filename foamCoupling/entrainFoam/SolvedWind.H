@@ -118,7 +118,7 @@ private:
     dem::WindDrag<D>* drag_ = nullptr;
     double largestSolidFraction_ = 0.0;
     double restartBodyForce_ = 0.0; // [m/s^2] the porous bed's, from restart/flow.dat
-    MomentumBalance pending_; // a porous step's grain impulses, logged after the flow's step
+    MomentumBalance pending_;       // a porous step's grain impulses, logged after the flow's step
 
     bool twoWay() const { return s_.coupling.twoWay(); }
     bool porous() const { return s_.coupling.porous(); }
