@@ -299,7 +299,7 @@ template <int D> bool WindDrag<D>::updateExposure(Simulation<D>& sim)
     if (!exposureRule_)
     {
         p.exposure.resize(p.size(), 0.0); // (the flow's: set by the porous bed's exchange)
-        return false; // (and no drag partition: that is the prescribed wind's)
+        return false;                     // (and no drag partition: that is the prescribed wind's)
     }
     // Owned grains and ghosts: a ghost can hide the edge of an owned grain.
     if (!sim.sleeping().enabled)

@@ -195,10 +195,26 @@ void WindFlow::solve()
     }
     using namespace Foam;
     const dimensionedVector bodyForce("bodyForce", dimAcceleration, vector(bodyForce_, 0, 0));
+    pimpleLoop(
+        [&]
+        {
+            return fvm::ddt(U_) + fvm::div(phi_, U_) + turbulence_->divDevReff(U_) ==
+                   fvOptions_(U_) + bodyForce + source_;
+        },
+        [&](fvVectorMatrix& UEqn) { correctPressure(UEqn); }, *turbulence_);
+}
+
+// The PIMPLE iterations of one step: the momentum equation that makeEquation returns, relaxed,
+// constrained by fvOptions and solved with the pressure gradient when momentumPredictor is on; the
+// pressure correctors; the turbulence update.
+template <class MakeEquation, class CorrectPressure, class Turbulence>
+void WindFlow::pimpleLoop(MakeEquation&& makeEquation, CorrectPressure&& correctPressure,
+                          Turbulence& turbulence)
+{
+    using namespace Foam;
     while (pimple_.loop())
     {
-        tmp<fvVectorMatrix> tUEqn(fvm::ddt(U_) + fvm::div(phi_, U_) + turbulence_->divDevReff(U_) ==
-                                  fvOptions_(U_) + bodyForce + source_);
+        tmp<fvVectorMatrix> tUEqn(makeEquation());
         fvVectorMatrix& UEqn = tUEqn.ref();
         UEqn.relax();
         fvOptions_.constrain(UEqn);
@@ -214,7 +230,7 @@ void WindFlow::solve()
         if (pimple_.turbCorr())
         {
             laminarTransport_->correct();
-            turbulence_->correct();
+            turbulence.correct();
         }
     }
 }
@@ -266,31 +282,16 @@ void WindFlow::solvePorous()
     volVectorField& taken = *grainDrag_;
     const dimensionedVector bodyForce("bodyForce", dimAcceleration, vector(bodyForce_, 0, 0));
     *alphaPhi_ = fvc::interpolate(alpha) * phi_;
-    while (pimple_.loop())
-    {
-        const surfaceScalarField& alphaPhi = *alphaPhi_;
-        tmp<fvVectorMatrix> tUEqn(fvm::ddt(alpha, U_) + fvm::div(alphaPhi, U_) -
-                                      fvm::Sp(fvc::ddt(alpha) + fvc::div(alphaPhi), U_) +
-                                      phaseTurbulence_->divDevRhoReff(U_) + fvm::Sp(K, U_) ==
-                                  fvOptions_(U_) + alpha * bodyForce + source_);
-        fvVectorMatrix& UEqn = tUEqn.ref();
-        UEqn.relax();
-        fvOptions_.constrain(UEqn);
-        if (pimple_.momentumPredictor())
+    const surfaceScalarField& alphaPhi = *alphaPhi_;
+    pimpleLoop(
+        [&]
         {
-            Foam::solve(UEqn == -fvc::grad(p_));
-            fvOptions_.correct(U_);
-        }
-        while (pimple_.correct())
-        {
-            correctPorousPressure(UEqn);
-        }
-        if (pimple_.turbCorr())
-        {
-            laminarTransport_->correct();
-            phaseTurbulence_->correct();
-        }
-    }
+            return fvm::ddt(alpha, U_) + fvm::div(alphaPhi, U_) -
+                       fvm::Sp(fvc::ddt(alpha) + fvc::div(alphaPhi), U_) +
+                       phaseTurbulence_->divDevRhoReff(U_) + fvm::Sp(K, U_) ==
+                   fvOptions_(U_) + alpha * bodyForce + source_;
+        },
+        [&](fvVectorMatrix& UEqn) { correctPorousPressure(UEqn); }, *phaseTurbulence_);
     taken = K * U_ - source_; // the drag the flow felt in this step, K (U - u_p)
 }
 

@@ -130,6 +130,9 @@ private:
     double bodyForce_ = 0;
 
     void correctPressure(Foam::fvVectorMatrix& UEqn);
+    template <class MakeEquation, class CorrectPressure, class Turbulence>
+    void pimpleLoop(MakeEquation&& makeEquation, CorrectPressure&& correctPressure,
+                    Turbulence& turbulence);
     void solvePorous();
     void correctPorousPressure(Foam::fvVectorMatrix& UEqn);
     Foam::tmp<Foam::volScalarField> nuEff() const;
