@@ -125,9 +125,6 @@ template <int D> void GrainFlowExchange<D>::interpolate(dem::Particles<D>& p, st
 {
     locateAll(p, owned);
     const Foam::volVectorField& U = flow_.U();
-    const Foam::interpolationCellPoint<Foam::vector> cellPoint(U);
-    const Foam::volVectorField& centres = flow_.mesh().C();
-    const double y0 = flow_.bottom();
     if (porous())
     {
         // The filtered velocity: the cells' velocities averaged by the kernel, read in the grain's
@@ -149,6 +146,10 @@ template <int D> void GrainFlowExchange<D>::interpolate(dem::Particles<D>& p, st
         }
         return;
     }
+    // (the cell-point interpolation builds the point values of U: the wall bed's only)
+    const Foam::interpolationCellPoint<Foam::vector> cellPoint(U);
+    const Foam::volVectorField& centres = flow_.mesh().C();
+    const double y0 = flow_.bottom();
     for (std::size_t i = 0; i < owned; ++i)
     {
         const Foam::label cell = cell_[i];

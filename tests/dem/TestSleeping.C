@@ -38,6 +38,17 @@ Simulation<2> smallBed()
     return bed;
 }
 
+// [m] the height of the bed's highest grain centre
+double highestCentre(const Simulation<2>& sim)
+{
+    double top = 0.0;
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    {
+        top = std::max(top, sim.particles().position[i][verticalAxis]);
+    }
+    return top;
+}
+
 SleepSettings sleepingOn()
 {
     SleepSettings s;
@@ -100,11 +111,7 @@ TEST(Sleeping, BedUnderAGentleWindSleepsWithTheDragAndExposureOfTheAwakeBed)
     Simulation<2> awake = smallBed();
     Simulation<2> sleeping = smallBed();
     sleeping.setSleeping(sleepingOn());
-    double surface = 0.0;
-    for (std::size_t i = 0; i < awake.particles().size(); ++i)
-    {
-        surface = std::max(surface, awake.particles().position[i][verticalAxis]);
-    }
+    const double surface = highestCentre(awake);
     // A wind far below the threshold: the exposed grains lean on their neighbours and stay.
     const LogLawWind wind{0.05, 0.4, diameter / 30.0, surface - radius};
     // (The map is remade every step, so that it can be compared with one made at the end.)
@@ -153,11 +160,7 @@ TEST(Sleeping, DragPartitionWakesTheGrainsInTheWindWhenItsFactorChanges)
     Simulation<2> awake = smallBed();
     Simulation<2> sleeping = smallBed();
     sleeping.setSleeping(sleepingOn());
-    double surface = 0.0;
-    for (std::size_t i = 0; i < awake.particles().size(); ++i)
-    {
-        surface = std::max(surface, awake.particles().position[i][verticalAxis]);
-    }
+    const double surface = highestCentre(awake);
     // u* = 0.3 m/s: the log law would lift grains; partitioned it is far below the threshold.
     const LogLawWind wind{0.3, 0.4, diameter / 30.0, surface - radius};
     const double area = awake.box().length[0] * diameter;
