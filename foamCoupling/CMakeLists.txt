@@ -16,7 +16,7 @@ target_compile_options(foamReadDict PRIVATE ${ENTRAIN_CXX_WARNINGS})
 # WindFlow (the PIMPLE solver of the wind) and GrainFlowExchange (velocity at the grains, the
 # drag's reaction in the cells) for the coupled modes.
 add_library(foamCoupling CaseSettings.C DemDictionary.C BedSetup.C WindFlow.C GrainFlowExchange.C
-            KernelSmoothing.C JsonReader.C)
+            KernelSmoothing.C CanopyKEpsilon.C JsonReader.C)
 target_include_directories(foamCoupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(foamCoupling PUBLIC dem OpenFOAM::OpenFOAM OpenFOAM::finiteVolume
                       OpenFOAM::meshTools OpenFOAM::fvOptions OpenFOAM::turbulence

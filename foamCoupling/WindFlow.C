@@ -2,6 +2,8 @@
 // turbulence update, all from OpenFOAM's finite-volume building blocks.
 #include "WindFlow.H"
 
+#include "CanopyKEpsilon.H"
+
 #include "adjustPhi.H"
 #include "constrainHbyA.H"
 #include "constrainPressure.H"
@@ -55,6 +57,23 @@ Foam::label findBedPatch(const Foam::fvMesh& mesh)
     return bed;
 }
 
+// The canopy sources need the grains' drag in the cells, which only the porous bed has.
+void rejectCanopyModel(const Foam::fvMesh& mesh)
+{
+    const Foam::IOdictionary properties(
+        Foam::IOobject(Foam::turbulenceModel::propertiesName, mesh.time().constant(), mesh,
+                       Foam::IOobject::MUST_READ, Foam::IOobject::NO_WRITE, false));
+    const Foam::dictionary* ras = properties.findDict("RAS");
+    if (ras && ras->lookupOrDefault<Foam::word>("RASModel", "") == PhaseCanopyKEpsilon::typeName)
+    {
+        FatalIOErrorInFunction(properties)
+            << "RAS/RASModel " << PhaseCanopyKEpsilon::typeName
+            << ": the canopy sources need the grains inside the flow (coupling/bed porous in "
+               "constant/demProperties); the wall bed uses kEpsilon or another RAS model"
+            << Foam::exit(Foam::FatalIOError);
+    }
+}
+
 } // namespace
 
 WindFlow::WindFlow(Foam::Time& runTime, bool porous)
@@ -74,6 +93,7 @@ WindFlow::WindFlow(Foam::Time& runTime, bool porous)
     laminarTransport_.reset(new Foam::singlePhaseTransportModel(U_, phi_));
     if (!porous)
     {
+        rejectCanopyModel(mesh_);
         turbulence_ = Foam::incompressible::turbulenceModel::New(U_, phi_, *laminarTransport_);
     }
     else
@@ -108,6 +128,10 @@ WindFlow::WindFlow(Foam::Time& runTime, bool porous)
             mesh_, dimensionedVector("zero", dimAcceleration, Zero),
             zeroGradientFvPatchVectorField::typeName));
         phaseTurbulence_ = PhaseTurbulence::New(*alpha_, U_, *alphaPhi_, phi_, *laminarTransport_);
+        Info << "WindFlow: turbulence inside the bed: "
+             << (canopySources() ? "k-epsilon with the grains' canopy sources (canopyKEpsilon)"
+                                 : "the plain model (no canopy sources)")
+             << endl;
     }
     validateTurbulence();
     bedPatch_ = findBedPatch(mesh_);
@@ -117,6 +141,11 @@ WindFlow::WindFlow(Foam::Time& runTime, bool porous)
 }
 
 WindFlow::~WindFlow() = default;
+
+bool WindFlow::canopySources() const
+{
+    return phaseTurbulence_.valid() && phaseTurbulence_->type() == PhaseCanopyKEpsilon::typeName;
+}
 
 void WindFlow::setBodyForce(double f)
 {

@@ -18,14 +18,14 @@
 //     d(alpha U)/dt + div(alpha phi U) - div(alpha nuEff dev2(grad U)) = -grad p + alpha f
 //                                                                       - K (U - u_p)
 // with k-epsilon weighted by alpha (OpenFOAM's PhaseIncompressibleTurbulenceModel, as Debian builds
-// it for DPMFoam; no canopy sources). K [1/s] is the grains' drag coefficient per unit volume and
-// fluid density and K u_p their drag-weighted velocity (dragCoefficient() and source(), both set by
-// the caller from the grains, spread by the kernel): the drag is implicit in the cell's own
-// velocity, as in the CFD-DEM codes of sediment (CFDEMcoupling's Ksl, SediFoam), so that it damps
-// every mode of the flow at any K dt and cell size. What the flow felt in a step, K (U - u_p) with
-// the step's new U (grainDrag(), after each step), differs from the impulses the grains received
-// with the velocity of the step's start at their centres: the balance is measured, not exact
-// (docs/coupling.md, "The porous bed").
+// it for DPMFoam), plain or with the grains' canopy sources (canopyKEpsilon, CanopyKEpsilon.H). K
+// [1/s] is the grains' drag coefficient per unit volume and fluid density and K u_p their
+// drag-weighted velocity (dragCoefficient() and source(), both set by the caller from the grains,
+// spread by the kernel): the drag is implicit in the cell's own velocity, as in the CFD-DEM codes
+// of sediment (CFDEMcoupling's Ksl, SediFoam), so that it damps every mode of the flow at any K dt
+// and cell size. What the flow felt in a step, K (U - u_p) with the step's new U (grainDrag(),
+// after each step), differs from the impulses the grains received with the velocity of the step's
+// start at their centres: the balance is measured, not exact (docs/coupling.md, "The porous bed").
 #pragma once
 
 #include "PhaseIncompressibleTurbulenceModel.H"
@@ -66,6 +66,9 @@ public:
     const Foam::volScalarField& fluidFraction() const { return *alpha_; }
     Foam::volScalarField& dragCoefficient() { return *dragCoefficient_; }
     const Foam::volVectorField& grainDrag() const { return *grainDrag_; }
+    // Whether the porous bed's k-epsilon has the grains' canopy sources (canopyKEpsilon in
+    // constant/turbulenceProperties; CanopyKEpsilon.H).
+    bool canopySources() const;
     // [m^3] the fluid's volume, sum of alpha V over the cells (all ranks)
     double fluidVolume() const;
 

@@ -528,37 +528,51 @@ template <int D> void SolvedWind<D>::writeProfile()
     std::sort(levels.begin(), levels.end());
     levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
     const Foam::label n = static_cast<Foam::label>(levels.size());
-    Foam::scalarList u(n, 0.0), alphaV(n, 0.0), volume(n, 0.0);
+    Foam::scalarList u(n, 0.0), nut(n, 0.0), tke(n, 0.0), alphaV(n, 0.0), volume(n, 0.0);
     const Foam::scalarField alpha(flow.porous() ? flow.fluidFraction().primitiveField()
                                                 : Foam::scalarField(mesh.nCells(), 1.0));
+    // the turbulence model's eddy viscosity and k (zero for a model without them)
+    auto turbulenceField = [&](const char* name)
+    {
+        const Foam::objectRegistry& registry = mesh;
+        return registry.foundObject<Foam::volScalarField>(name)
+                   ? registry.lookupObject<Foam::volScalarField>(name).primitiveField()
+                   : Foam::scalarField(mesh.nCells(), 0.0);
+    };
+    const Foam::scalarField nutCells = turbulenceField("nut"), kCells = turbulenceField("k");
     forAll(mesh.C(), cell)
     {
         const double y = std::round(mesh.C()[cell].y() / (1e-3 * d)) * 1e-3 * d;
         const auto k = std::lower_bound(levels.begin(), levels.end(), y) - levels.begin();
         const double v = mesh.V()[cell];
         u[k] += alpha[cell] * flow.U()[cell].x() * v;
+        nut[k] += alpha[cell] * nutCells[cell] * v;
+        tke[k] += alpha[cell] * kCells[cell] * v;
         alphaV[k] += alpha[cell] * v;
         volume[k] += v;
     }
-    Foam::Pstream::listCombineGather(u, Foam::plusEqOp<Foam::scalar>());
-    Foam::Pstream::listCombineGather(alphaV, Foam::plusEqOp<Foam::scalar>());
-    Foam::Pstream::listCombineGather(volume, Foam::plusEqOp<Foam::scalar>());
-    Foam::Pstream::listCombineScatter(u);
-    Foam::Pstream::listCombineScatter(alphaV);
-    Foam::Pstream::listCombineScatter(volume);
+    for (Foam::scalarList* sums : {&u, &nut, &tke, &alphaV, &volume})
+    {
+        Foam::Pstream::listCombineGather(*sums, Foam::plusEqOp<Foam::scalar>());
+        Foam::Pstream::listCombineScatter(*sums);
+    }
     const double uStar = s_.wind.uStar, kappa = s_.wind.kappa;
     std::ostringstream csv;
-    csv << std::setprecision(10) << "height,heightAboveSurface,velocity,fluidFraction\n";
+    csv << std::setprecision(10)
+        << "height,heightAboveSurface,velocity,fluidFraction,turbulentViscosity,"
+           "turbulentKineticEnergy\n";
     std::vector<double> fitY, fitU;
     for (Foam::label k = 0; k < n; ++k)
     {
-        const double mean = alphaV[k] > 0 ? u[k] / alphaV[k] : 0.0;
+        auto mean = [&](const Foam::scalarList& sums)
+        { return alphaV[k] > 0 ? sums[k] / alphaV[k] : 0.0; };
         const double above = (levels[k] - surface_) / d;
-        csv << levels[k] << ',' << above << ',' << mean << ',' << alphaV[k] / volume[k] << '\n';
+        csv << levels[k] << ',' << above << ',' << mean(u) << ',' << alphaV[k] / volume[k] << ','
+            << mean(nut) << ',' << mean(tke) << '\n';
         if (above >= 5.0 && above <= 50.0)
         {
             fitY.push_back(levels[k]);
-            fitU.push_back(mean);
+            fitU.push_back(mean(u));
         }
     }
     // The log law U = u*/kappa ln((y - y0)/z0) with the run's u* (the grains and the wall carry
@@ -615,7 +629,8 @@ template <int D> void SolvedWind<D>::writeProfile()
         Foam::mkDir(caseDir_ + "/postProcessing/profile");
         replaceFile(caseDir_ + "/postProcessing/profile/profile.csv", csv.str());
         std::ostringstream json;
-        json << std::setprecision(10) << "{\n  \"uStar\": " << uStar
+        json << std::setprecision(10) << "{\n  \"uStar\": " << uStar << ",\n  \"kappa\": " << kappa
+             << ",\n  \"canopySources\": " << (flow.canopySources() ? "true" : "false")
              << ",\n  \"surfaceHeight\": " << surface_ << ",\n  \"roughnessLength\": " << fittedZ0_
              << ",\n  \"displacementHeight\": " << fittedZeroPlane_
              << ",\n  \"zeroPlaneDepth\": " << (surface_ - fittedZeroPlane_) / d
@@ -632,6 +647,9 @@ template <int D> void SolvedWind<D>::writeProfile()
                << " d below the surface, R^2 = " << format(fitQuality_, 5).c_str() << Foam::endl;
 }
 
+// [-] the densest packing of equal spheres (Kepler's, pi / sqrt(18))
+constexpr double densestPacking = 0.7405;
+
 // The porous bed: the solids mapped from the grains, and the body force that makes the wall and the
 // grains carry rho u*^2 A, f = u*^2 A / (sum of alpha V).
 template <int D> void SolvedWind<D>::drivePorousFlow(dem::Simulation<D>& sim, const Ranks<D>& ranks)
@@ -642,6 +660,27 @@ template <int D> void SolvedWind<D>::drivePorousFlow(dem::Simulation<D>& sim, co
     if (!restart_)
     {
         largestSolidFraction_ = exchange_->mapSolids(sim.particles(), sim.ownedGrains());
+        // A kernel narrower than the grains puts more solid into a cell than the cell holds
+        // (the fluid fraction and the voidage-corrected drag are then meaningless).
+        if (largestSolidFraction_ >= 1)
+        {
+            std::ostringstream msg;
+            msg << s_.coupling.kernelWidth << " d gives a cell a solid fraction of "
+                << format(largestSolidFraction_, 3)
+                << " (more than the cell holds): widen the kernel or coarsen the mesh "
+                   "(system/blockMeshDict) so that the kernel spreads each grain over more than "
+                   "its own volume";
+            throw dem::InputError("coupling/kernelWidth", msg.str());
+        }
+        if (largestSolidFraction_ > densestPacking)
+        {
+            Foam::Warning << "coupling/kernelWidth " << s_.coupling.kernelWidth
+                          << " d: a cell's solid fraction is " << format(largestSolidFraction_, 3)
+                          << ", above the densest packing of spheres (0.74): the kernel is "
+                             "narrow against the cells, and the drag law's voidage correction "
+                             "sees the grains' lattice"
+                          << Foam::endl;
+        }
     }
     WindFlow& flow = *flow_;
     const double area = Foam::gSum(flow.bed().magSf());
@@ -669,6 +708,10 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
     {
         sim.refreshNeighbours(); // the ghosts, before the first exposure
     }
+    if (porous())
+    {
+        drivePorousFlow(sim, ranks); // (before any output: it may refuse the kernel)
+    }
     const std::string momentumPath = caseDir_ + "/postProcessing/entrainment/momentum.csv";
     const std::string momentumKept = restart ? keptRows(momentumPath, runTime_.value()) : "";
     if (ranks.master())
@@ -677,10 +720,6 @@ bool SolvedWind<D>::spinUp(dem::Simulation<D>& sim, Ranks<D>& ranks, dem::WindDr
         momentumLog_.open(momentumPath);
         momentumLog_ << "flowTime,phase,grainImpulse,fluidMomentum,relativeError,bedShearRatio\n"
                      << momentumKept << std::setprecision(6);
-    }
-    if (porous())
-    {
-        drivePorousFlow(sim, ranks);
     }
     const double uStar = s_.wind.uStar;
     const long spinUpSteps = restart ? 0 : std::lround(s_.coupling.spinUpTime / fluidStep_);

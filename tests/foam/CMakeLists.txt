@@ -101,6 +101,24 @@ set_tests_properties(foam.fallingGrain.2D.porous.diFelice PROPERTIES
   ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR};PATH=/usr/bin:/bin:$ENV{PATH}"
   TIMEOUT 300)
 
+# The porous bed's canopy k-epsilon (tests/foam/canopySources): the four source terms equal their
+# formulas cell by cell to 1e-12 with Sanz's default coefficients and with given ones, and a few
+# steps at K dt up to 10 keep k and epsilon positive and finite.
+add_executable(canopySources canopySources/canopySources.C)
+target_link_libraries(canopySources PRIVATE foamCoupling)
+target_compile_options(canopySources PRIVATE ${ENTRAIN_CXX_WARNINGS})
+set_target_properties(canopySources PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+foreach(_coefficients defaults given)
+  add_test(NAME foam.canopySources.${_coefficients}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/canopySources/testCanopySources
+                   $<TARGET_FILE:canopySources> ${CMAKE_CURRENT_SOURCE_DIR}/fallingGrain
+                   ${CMAKE_CURRENT_BINARY_DIR} ${_coefficients})
+  set_tests_properties(foam.canopySources.${_coefficients} PROPERTIES
+    LABELS foam
+    ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR};PATH=/usr/bin:/bin:$ENV{PATH}"
+    TIMEOUT 120)
+endforeach()
+
 # Unit tests of the coupling layer's helpers that need no OpenFOAM (the JSON reader), built from
 # their sources so that the test program starts without OpenFOAM's environment.
 add_executable(foamCouplingTests TestJsonReader.C ${PROJECT_SOURCE_DIR}/foamCoupling/JsonReader.C)

@@ -12,13 +12,16 @@ def read(case):
     """The profile's rows (height above the surface [d], velocity [m/s], fluid fraction) and the
     fit of profile.json."""
     folder = Path(case) / "postProcessing" / "profile"
-    rows = [(float(r["heightAboveSurface"]), float(r["velocity"]), float(r["fluidFraction"]))
+    rows = [(float(r["heightAboveSurface"]), float(r["velocity"]), float(r["fluidFraction"]),
+             float(r.get("turbulentViscosity", "nan")))
             for r in csv.DictReader(open(folder / "profile.csv"))]
     return rows, json.loads((folder / "profile.json").read_text())
 
 
-def logLaw(fit, y, kappa=0.4):
-    """The log law entrainFoam fits (SolvedWind.C, writeProfile): U = u*/kappa ln((y - y0)/z0)."""
+def logLaw(fit, y):
+    """The log law entrainFoam fits (SolvedWind.C, writeProfile): U = u*/kappa ln((y - y0)/z0),
+    with the run's kappa (0.4 for a profile.json written before it was recorded)."""
+    kappa = fit.get("kappa", 0.4)
     return fit["uStar"] / kappa * math.log((y - fit["displacementHeight"]) / fit["roughnessLength"])
 
 
@@ -30,8 +33,8 @@ def plot(case, output=None):
     import matplotlib.pyplot as plt
     rows, fit = read(case)
     d = fit["diameter"]
-    fig, (ax, ax2) = plt.subplots(1, 2, figsize=(9, 5), sharey=True)
-    ax.plot([u for _, u, _ in rows], [h for h, _, _ in rows], "o", ms=3, label="entrainFoam")
+    fig, (ax, ax2, ax3) = plt.subplots(1, 3, figsize=(12, 5), sharey=True)
+    ax.plot([r[1] for r in rows], [r[0] for r in rows], "o", ms=3, label="entrainFoam")
     lo, hi = fit["fitRange"]
     heights = [lo + (hi - lo) * k / 50 for k in range(51)]
     law = [logLaw(fit, h * d + fit["surfaceHeight"]) for h in heights]
@@ -42,9 +45,20 @@ def plot(case, output=None):
     ax.set_yscale("symlog", linthresh=1)
     ax.axhline(0, color="grey", lw=0.5)
     ax.legend(fontsize=8)
-    ax2.plot([a for _, _, a in rows], [h for h, _, _ in rows], "-")
+    ax2.plot([r[2] for r in rows], [r[0] for r in rows], "-")
     ax2.set_xlabel("fluid fraction")
-    fig.suptitle("u* = %g m/s" % fit["uStar"])
+    # the eddy viscosity against the log law's kappa u* (z - zero plane), both in kappa u* d
+    kappa = fit.get("kappa", 0.4)
+    scale = kappa * fit["uStar"] * d
+    ax3.plot([r[3] / scale for r in rows], [r[0] for r in rows], "-", label="entrainFoam")
+    depth = fit["zeroPlaneDepth"]
+    ax3.plot([max(h + depth, 0) for h, *_ in rows], [r[0] for r in rows], "--",
+             label="log law: z above the zero plane")
+    ax3.set_xlabel("eddy viscosity / (kappa u* d)")
+    ax3.set_xscale("symlog", linthresh=0.1)
+    ax3.legend(fontsize=8)
+    model = "with canopy sources" if fit.get("canopySources") else "plain"
+    fig.suptitle("u* = %g m/s, k-epsilon %s" % (fit["uStar"], model))
     out = Path(output) if output else Path(case) / "postProcessing" / "profile" / "profile.png"
     fig.savefig(out, dpi=120)
     return out

@@ -19,17 +19,33 @@ def test_log_law_is_zero_at_the_roughness_height_and_grows_by_u_star_over_kappa_
     assert profile.logLaw(FIT, y0 + math.e ** 2 * z0) == pytest.approx(2 * 0.3 / 0.4, rel=1e-12)
 
 
-def test_plot_writes_a_png_beside_the_profile(tmp_path):
+def test_log_law_uses_the_runs_kappa():
+    fit = dict(FIT, kappa=0.41)
+    y0, z0 = fit["displacementHeight"], fit["roughnessLength"]
+    assert profile.logLaw(fit, y0 + math.e * z0) == pytest.approx(0.3 / 0.41, rel=1e-12)
+
+
+@pytest.mark.parametrize("withTurbulence", [False, True])
+def test_plot_writes_a_png_beside_the_profile_with_or_without_the_turbulence_columns(
+        tmp_path, withTurbulence):
     folder = tmp_path / "postProcessing" / "profile"
     folder.mkdir(parents=True)
     d, s = FIT["diameter"], FIT["surfaceHeight"]
-    rows = ["height,heightAboveSurface,velocity,fluidFraction"]
+    rows = ["height,heightAboveSurface,velocity,fluidFraction"
+            + (",turbulentViscosity,turbulentKineticEnergy" if withTurbulence else "")]
     for k in range(-6, 60, 3):
         y = s + k * d
-        u = profile.logLaw(FIT, y) if y - FIT["displacementHeight"] > FIT["roughnessLength"] else 0.0
-        rows.append("%g,%g,%g,%g" % (y, k, u, 1.0 if k > 0 else 0.5))
+        z = y - FIT["displacementHeight"]
+        u = profile.logLaw(FIT, y) if z > FIT["roughnessLength"] else 0.0
+        row = "%g,%g,%g,%g" % (y, k, u, 1.0 if k > 0 else 0.5)
+        if withTurbulence:
+            row += ",%g,%g" % (0.4 * 0.3 * max(z, 0.0), 0.3 if k > 0 else 0.0)
+        rows.append(row)
     (folder / "profile.csv").write_text("\n".join(rows) + "\n")
-    (folder / "profile.json").write_text(json.dumps(FIT))
+    (folder / "profile.json").write_text(json.dumps(dict(FIT, canopySources=withTurbulence)))
+    read, _ = profile.read(tmp_path)
+    assert len(read) == 22 and all(len(r) == 4 for r in read)
+    assert math.isnan(read[0][3]) != withTurbulence
     out = profile.plot(tmp_path)
     assert out == folder / "profile.png" and out.stat().st_size > 1000
 
