@@ -23,8 +23,9 @@
 // optionalSubDict convention); giving a coefficient in both places is an error.
 //   coupling { mode prescribed|oneWay|twoWay; }   the other keys only with oneWay/twoWay:
 //            { interval; spinUpTime; initialFlow logLaw|fields|spinUp; channelHeight;
-//              maxCourant (optional); bed wall|porous (optional, wall); bedDepth; kernelWidth; }
-//                                      bedDepth and kernelWidth [d] only with bed porous
+//              maxCourant (optional); bed wall|porous (optional, wall); bedDepth; kernelWidth;
+//              kernelHeight (optional, 0.5); }
+//                                      bedDepth, kernelWidth, kernelHeight [d] only with porous
 //                                                        DEM steps, s, -, [d] above the zero plane
 //   numerics { stiffnessScale; timeStepFactor; skin; sleeping;                 -, -, [d], on/off
 //              sleepingCoeffs { speed; forceTolerance; checkInterval; quietChecks; } }
@@ -89,14 +90,19 @@ struct CouplingSettings
     // bed: wall, the bed as the flow's rough bottom wall at the zero plane (the first generation);
     // porous, the bed inside the flow (docs/coupling.md, "The porous bed"): the mesh starts at a
     // smooth wall bedDepth d below the bed's surface, the grains' volume fraction and drag are
-    // spread over the cells by a kernel of width kernelWidth d.
+    // spread over the cells: across the bed over the cells a sphere of radius r + kernelHeight d
+    // about the grain spans, then along it by a kernel of width kernelWidth d.
     enum class Bed
     {
         wall,
         porous
     } bed = Bed::wall;
     double bedDepth = 4.0;    // [d] porous: the mesh's bottom below the bed's surface
-    double kernelWidth = 1.0; // [d] porous: the smoothing kernel's width b (its standard deviation)
+    double kernelWidth = 1.0; // [d] porous: the kernel's width b along the bed (its std deviation)
+    // [d] porous: across the bed, each grain's volume and drag are spread over the cells as the
+    // volume of a sphere of radius r + kernelHeight d about its centre (compact). d/2 keeps a row
+    // of grains in cells of d/2 below the densest packing (docs/coupling.md).
+    double kernelHeight = 0.5;
     bool porous() const { return bed == Bed::porous; }
     bool coupled() const { return mode != CouplingMode::prescribed; }
     bool twoWay() const { return mode == CouplingMode::twoWay; }

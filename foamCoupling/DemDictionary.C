@@ -50,7 +50,7 @@ const Keys fluidKeys{"density", "kinematicViscosity"};
 const Keys windKeys{"uStar",     "kappa",      "roughness", "zeroPlaneDepth",
                     "dragModel", "turbulence", "profile",   "exposureInterval"};
 const Keys couplingKeys{"mode",       "interval", "spinUpTime", "initialFlow", "channelHeight",
-                        "maxCourant", "bed",      "bedDepth",   "kernelWidth"};
+                        "maxCourant", "bed",      "bedDepth",   "kernelWidth", "kernelHeight"};
 const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin",        "sleeping",
                         "sleepingCoeffs", "slabsAlongZ",    "balanceSlabs"};
 const Keys sleepingKeys{"speed", "forceTolerance", "checkInterval", "quietChecks"};
@@ -696,6 +696,10 @@ CouplingSettings readCouplingSettings(const Foam::dictionary& coupling)
         {
             c.bedDepth = s.number("bedDepth");
             c.kernelWidth = s.number("kernelWidth");
+            if (coupling.found("kernelHeight"))
+            {
+                c.kernelHeight = s.number("kernelHeight");
+            }
         }
         s.check(
             [&]
@@ -715,6 +719,7 @@ CouplingSettings readCouplingSettings(const Foam::dictionary& coupling)
                 {
                     dem::requirePositive(s.qualified("bedDepth"), c.bedDepth);
                     dem::requirePositive(s.qualified("kernelWidth"), c.kernelWidth);
+                    dem::requireInRange(s.qualified("kernelHeight"), c.kernelHeight, 0.0, HUGE_VAL);
                 }
             });
     }

@@ -39,18 +39,114 @@ GrainFlowExchange<D>::GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, 
 }
 
 template <int D>
-GrainFlowExchange<D>::GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, double kernelWidth,
-                                        bool porous)
+GrainFlowExchange<D>::GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, KernelWidths kernel)
     : GrainFlowExchange(flow, box, 0.0)
 {
-    if (porous)
+    if (!flow.porous())
     {
-        if (!flow.porous())
+        FatalErrorInFunction << "the porous bed's exchange needs the porous flow"
+                             << Foam::exit(Foam::FatalError);
+    }
+    kernel_ = std::make_unique<KernelSmoothing>(flow.mesh(), kernel.along, 0.0);
+    spreadHeight_ = kernel.across;
+    buildColumns();
+}
+
+// Each cell's neighbours above and below (across the faces whose normals are vertical: the
+// channel's mesh is a column of layers, and slabs along x keep a column on one rank) and its
+// extent in y.
+template <int D> void GrainFlowExchange<D>::buildColumns()
+{
+    const Foam::fvMesh& mesh = flow_.mesh();
+    const Foam::label cells = mesh.nCells();
+    cellAbove_.assign(cells, -1);
+    cellBelow_.assign(cells, -1);
+    cellBottom_.assign(cells, HUGE_VAL);
+    cellTop_.assign(cells, -HUGE_VAL);
+    const Foam::vectorField& areas = mesh.faceAreas();
+    const Foam::vectorField& centres = mesh.cellCentres();
+    for (Foam::label face = 0; face < mesh.nInternalFaces(); ++face)
+    {
+        if (std::abs(areas[face].y()) < 0.999 * Foam::mag(areas[face]))
         {
-            FatalErrorInFunction << "the porous bed's exchange needs the porous flow"
-                                 << Foam::exit(Foam::FatalError);
+            continue;
         }
-        kernel_ = std::make_unique<KernelSmoothing>(flow.mesh(), kernelWidth);
+        Foam::label lower = mesh.faceOwner()[face], upper = mesh.faceNeighbour()[face];
+        if (centres[upper].y() < centres[lower].y())
+        {
+            std::swap(lower, upper);
+        }
+        cellAbove_[lower] = upper;
+        cellBelow_[upper] = lower;
+    }
+    const Foam::pointField& points = mesh.points();
+    for (Foam::label cell = 0; cell < cells; ++cell)
+    {
+        for (Foam::label point : mesh.cellPoints()[cell])
+        {
+            cellBottom_[cell] = std::min(cellBottom_[cell], points[point].y());
+            cellTop_[cell] = std::max(cellTop_[cell], points[point].y());
+        }
+    }
+}
+
+namespace
+{
+
+// The share of a sphere's volume below the height h above its centre, for h in [-r, r]:
+// pi (r^2 (h + r) - (h^3 + r^3) / 3) / (4/3 pi r^3).
+double sphereShareBelow(double h, double r)
+{
+    const double x = std::min(std::max(h / r, -1.0), 1.0);
+    return 0.25 * (2.0 + 3.0 * x - x * x * x);
+}
+
+} // namespace
+
+template <int D>
+void GrainFlowExchange<D>::buildStencils(const dem::Particles<D>& p, std::size_t owned)
+{
+    stencil_.resize(owned);
+    for (std::size_t i = 0; i < owned; ++i)
+    {
+        Stencil& s = stencil_[i];
+        s.size = 0;
+        if (!insideMesh(p.position[i]))
+        {
+            continue;
+        }
+        // the grain's volume spread as that of a sphere of radius r + b_v (compact: none beyond)
+        const double y = p.position[i][dem::verticalAxis], r = p.radius[i] + spreadHeight_;
+        Foam::label lowest = cell_[i];
+        while (cellBelow_[lowest] >= 0 && cellBottom_[lowest] > y - r)
+        {
+            lowest = cellBelow_[lowest];
+        }
+        double total = 0.0;
+        for (Foam::label cell = lowest;
+             cell >= 0 && cellBottom_[cell] < y + r && s.size < maxLayers; cell = cellAbove_[cell])
+        {
+            const double share = sphereShareBelow(cellTop_[cell] - y, r) -
+                                 sphereShareBelow(cellBottom_[cell] - y, r);
+            if (share > 0)
+            {
+                s.cell[s.size] = cell;
+                s.weight[s.size] = share;
+                ++s.size;
+                total += share;
+            }
+        }
+        if (s.size == 0) // (a centre on the mesh's top or bottom face)
+        {
+            s.cell[0] = cell_[i];
+            s.weight[0] = total = 1.0;
+            s.size = 1;
+        }
+        for (int k = 0; k < s.size; ++k)
+        {
+            s.weight[k] /=
+                total; // the part beyond the mesh's bottom or top goes to the cells in it
+        }
     }
 }
 
@@ -58,19 +154,27 @@ template <int D>
 double GrainFlowExchange<D>::mapSolids(const dem::Particles<D>& p, std::size_t owned)
 {
     locateAll(p, owned);
+    buildStencils(p, owned);
     Foam::scalarField solid(flow_.mesh().nCells(), 0.0);
     for (std::size_t i = 0; i < owned; ++i)
     {
-        if (insideMesh(p.position[i]))
+        const double volume = dem::Particles<D>::sphereMass(p.radius[i], 1.0);
+        const Stencil& s = stencil_[i];
+        for (int k = 0; k < s.size; ++k)
         {
-            solid[cell_[i]] += dem::Particles<D>::sphereMass(p.radius[i], 1.0); // its volume
+            solid[s.cell[k]] += volume * s.weight[k];
         }
     }
     kernel_->smooth(solid);
+    // A cell's solid fraction beyond the densest packing of spheres is an artefact of the
+    // mapping (soft grains overlapping in an impact, a row of grains inside one layer of cells):
+    // the flow and the drag laws see it bounded there, as CFD-DEM codes bound their void fraction
+    // (the caller reports the largest before the bound, and refuses one above 1 at the start).
+    const double largest = Foam::gMax(solid);
     Foam::volScalarField& alpha = flow_.fluidFraction();
-    alpha.primitiveFieldRef() = 1.0 - solid;
+    alpha.primitiveFieldRef() = 1.0 - Foam::min(solid, densestPacking);
     alpha.correctBoundaryConditions();
-    return Foam::gMax(solid);
+    return largest;
 }
 
 template <int D> Foam::point GrainFlowExchange<D>::meshPoint(const dem::Vec<D>& x) const
@@ -127,22 +231,30 @@ template <int D> void GrainFlowExchange<D>::interpolate(dem::Particles<D>& p, st
     const Foam::volVectorField& U = flow_.U();
     if (porous())
     {
-        // The filtered velocity: the cells' velocities averaged by the kernel, read in the grain's
-        // cell. The kernel is symmetric, so the flow's drag on its cell velocities,
-        // sum_c K_c U_c V_c with K spread by the kernel, equals sum_i K_i (filtered U)_i.
+        // The filtered velocity: the cells' velocities averaged by the kernel, then over the
+        // grain's stencil. Reading is the transpose of spreading (the kernel is symmetric), so
+        // the flow's drag on its cell velocities, sum_c K_c U_c V_c with K spread by the stencils
+        // and the kernel, equals sum_i K_i (filtered U)_i.
+        buildStencils(p, owned);
         Foam::vectorField filtered(U.primitiveField() * flow_.mesh().V().field());
         kernel_->smooth(filtered);
         const Foam::scalarField& alpha = flow_.fluidFraction();
         for (std::size_t i = 0; i < owned; ++i)
         {
-            const bool inside = insideMesh(p.position[i]);
-            const Foam::vector v = inside ? filtered[cell_[i]] : Foam::vector::zero;
+            const Stencil& s = stencil_[i];
+            Foam::vector v = Foam::Zero;
+            double solid = 0.0;
+            for (int k = 0; k < s.size; ++k)
+            {
+                v += s.weight[k] * filtered[s.cell[k]];
+                solid += s.weight[k] * (1.0 - alpha[s.cell[k]]);
+            }
             for (int a = 0; a < D; ++a)
             {
                 p.fluidVelocity[i][a] = v[a];
             }
-            p.solidFraction[i] = inside ? 1.0 - alpha[cell_[i]] : 0.0;
-            p.exposure[i] = inside ? 1.0 : 0.0;
+            p.solidFraction[i] = solid;
+            p.exposure[i] = s.size > 0 ? 1.0 : 0.0;
         }
         return;
     }
@@ -224,22 +336,26 @@ MomentumBalance GrainFlowExchange<D>::spreadPorous(const dem::Particles<D>& p, s
     Foam::vectorField momentum(cells, Foam::Zero);
     Foam::scalarField coefficient(cells, 0.0); // sum of K_i
     MomentumBalance b;
-    cell_.resize(owned, -1);
+    locateAll(p, owned);
+    buildStencils(p, owned); // (the grains' positions at the step's end)
     for (std::size_t i = 0; i < owned; ++i)
     {
-        if (!insideMesh(p.position[i]))
+        const Stencil& s = stencil_[i];
+        if (s.size == 0)
         {
-            continue; // (no drag: exposure 0)
+            continue; // (outside the mesh: no drag, exposure 0)
         }
-        const Foam::label cell = locate(i, meshPoint(p.position[i]));
         Foam::vector v = Foam::Zero, j = Foam::Zero;
         for (int a = 0; a < D; ++a)
         {
             v[a] = p.fluidVelocity[i][a];
             j[a] = p.dragImpulse[i][a];
         }
-        momentum[cell] += rate[i] * v - j / dt;
-        coefficient[cell] += rate[i];
+        for (int k = 0; k < s.size; ++k)
+        {
+            momentum[s.cell[k]] += s.weight[k] * (rate[i] * v - j / dt);
+            coefficient[s.cell[k]] += s.weight[k] * rate[i];
+        }
         b.grains += j.x();
         b.magnitude += Foam::mag(j);
     }

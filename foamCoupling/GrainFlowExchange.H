@@ -14,17 +14,23 @@
 // so that what the grains gain the fluid loses, to round-off (balance() reports both sums).
 //
 // The porous bed (porous(): coupling/bed porous; docs/coupling.md, "The porous bed"): the mesh
-// reaches into the bed and the flow is the volume-averaged one of WindFlow. Each fluid step,
-// mapSolids spreads the grains' volumes over the cells with the smoothing kernel
-// (KernelSmoothing.H) into the flow's fluid fraction; interpolate gives every grain inside the
-// mesh the filtered velocity (the cells' velocities averaged by the same kernel, read in its cell)
-// and the solid fraction of its cell, and marks it exposed (1) or, below or above the mesh, not
+// reaches into the bed and the flow is the volume-averaged one of WindFlow. A grain's share of a
+// cell is its stencil: the column of cells through its centre that a sphere of radius r + b_v
+// about its centre spans (b_v: coupling/kernelHeight d), each with the fraction of that sphere's
+// volume between the cell's bottom and top (exact slices, renormalised to 1 over the cells inside
+// the mesh). Across the bed the mapping is thus compact: nothing of a grain reaches beyond
+// r + b_v. The smoothing kernel (KernelSmoothing.H) then spreads what the stencils put into the
+// cells along the bed, by kernelWidth. Each fluid step, mapSolids puts the grains' volumes into the
+// flow's fluid fraction; interpolate gives every grain inside the mesh the filtered velocity (the
+// cells' velocities averaged by the kernel, then by its stencil: the mean over its own height) and
+// the solid fraction its stencil sees, and marks it exposed (1) or, below or above the mesh, not
 // (0): no exposure rule, the flow's decay into the bed does the shielding. depositPorous spreads
-// the grains' drag coefficients K_i and K_i u_i by the kernel (totals exact to round-off), for
-// the flow's implicit drag -K (U - u_p); u_i is the velocity that gives the impulse J_i the grain
-// received in the step at its filtered velocity v_i, K_i (v_i - u_i) dt = J_i. The kernel being
-// symmetric, the flow then loses the grains' impulses plus sum_i K_i (v_i(new) - v_i) dt, the
-// change of the filtered velocity over the step: zero in a steady flow, and of either sign.
+// the grains' drag coefficients K_i and K_i u_i by the stencils and the kernel (totals exact to
+// round-off), for the flow's implicit drag -K (U - u_p); u_i is the velocity that gives the
+// impulse J_i the grain received in the step at its filtered velocity v_i,
+// K_i (v_i - u_i) dt = J_i. Reading (stencil, then kernel) being the transpose of spreading, the
+// flow then loses the grains' impulses plus sum_i K_i (v_i(new) - v_i) dt, the change of the
+// filtered velocity over the step: zero in a steady flow, and of either sign.
 #pragma once
 
 #include "Box.H"
@@ -39,6 +45,18 @@
 
 namespace entrain
 {
+
+// [-] the densest packing of equal spheres (Kepler's, pi / sqrt(18)): the porous bed's bound of a
+// cell's solid fraction
+constexpr double densestPacking = 0.7405;
+
+// [m] the porous bed's mapping: the kernel's standard deviation along the bed, and the height
+// added to each grain's radius across it
+struct KernelWidths
+{
+    double along = 0.0;
+    double across = 0.0;
+};
 
 struct MomentumBalance
 {
@@ -58,13 +76,14 @@ public:
     // z0 [m] the roughness length of the bed wall; box the DEM's periodic box, whose x (and z
     // in 3D) extent must match the mesh's.
     GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, double z0);
-    // The porous bed's exchange, with the kernel width [m]: the flow must be porous.
-    GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, double kernelWidth, bool porous);
+    // The porous bed's exchange with its kernel: the flow must be porous.
+    GrainFlowExchange(WindFlow& flow, const dem::Box<D>& box, KernelWidths kernel);
 
     bool porous() const { return kernel_ != nullptr; }
 
     // Porous bed: the flow's fluid fraction from the volumes of grains 0 .. owned-1 (whose centres
-    // lie in the mesh), by the kernel. Returns the largest solid fraction of a cell (all ranks).
+    // lie in the mesh), by their stencils and the kernel, its solid fraction bounded by the
+    // densest packing. Returns the largest solid fraction of a cell before the bound (all ranks).
     double mapSolids(const dem::Particles<D>& p, std::size_t owned);
 
     // Sets the fluid velocity at the centres of grains 0 .. owned-1 (p.fluidVelocity). In a
@@ -127,6 +146,23 @@ private:
     std::vector<Foam::label> cell_;
     std::vector<char> wallCell_;              // 1 for the cells on the bed wall
     std::unique_ptr<KernelSmoothing> kernel_; // (porous bed)
+
+    // The porous bed's stencils: the column of cells a grain's height spans, with the shares of
+    // its volume (at most maxLayers cells; the mesh's cells are at least d/2 high near the bed).
+    static constexpr int maxLayers = 8;
+    struct Stencil
+    {
+        int size = 0;
+        Foam::label cell[maxLayers];
+        double weight[maxLayers];
+    };
+    std::vector<Stencil> stencil_;
+    double spreadHeight_ = 0.0; // [m] b_v: the stencils' sphere has the radius r + b_v
+    std::vector<Foam::label> cellAbove_, cellBelow_; // -1 at the mesh's bottom and top
+    std::vector<double> cellBottom_, cellTop_;       // [m] each cell's extent in y
+    void buildColumns();
+    // The stencils of grains 0 .. owned-1 from their (located) cells.
+    void buildStencils(const dem::Particles<D>& p, std::size_t owned);
 
     // Whether a grain's centre lies in the mesh's height (porous bed: those outside feel no flow).
     bool insideMesh(const dem::Vec<D>& x) const

@@ -8,8 +8,8 @@
 namespace entrain
 {
 
-KernelSmoothing::KernelSmoothing(const Foam::fvMesh& mesh, double width)
-    : mesh_(mesh), width_(width)
+KernelSmoothing::KernelSmoothing(const Foam::fvMesh& mesh, double width, double height)
+    : mesh_(mesh), width_(width), height_(height < 0 ? width : height)
 {
     // The kernel's solves need no entry in the case's fvSolution: conjugate gradients to a
     // tolerance well below what the totals are restored to.
@@ -44,12 +44,14 @@ template <class Type> void KernelSmoothing::smoothField(Foam::Field<Type>& value
               zeroGradientFvPatchField<Type>::typeName);
     phi.primitiveFieldRef() = values / volume;
     phi.correctBoundaryConditions();
-    if (width_ > 0)
+    if (width_ > 0 || height_ > 0)
     {
         const Field phi0("phi0", phi);
-        const dimensionedScalar pseudoTime("T", dimArea, 0.5 * width_ * width_);
+        const double along = 0.5 * width_ * width_, across = 0.5 * height_ * height_;
+        const dimensionedSymmTensor diffusivity("D", dimArea,
+                                                symmTensor(along, 0, 0, across, 0, along));
         fvMatrix<Type> kernel(fvm::Sp(dimensionedScalar("one", dimless, 1.0), phi) -
-                                  fvm::laplacian(pseudoTime, phi) ==
+                                  fvm::laplacian(diffusivity, phi) ==
                               phi0);
         // Quietly: the flow's own solves are what a user reads in the log.
         const int debug = SolverPerformance<Type>::debug;

@@ -3,11 +3,15 @@
 // coefficient) is spread over the neighbouring cells, so that cells may be smaller than grains and
 // the fields the flow sees are smooth.
 //
-// The kernel is one backward-Euler step of the diffusion equation d(phi)/d(tau) = laplacian(phi)
-// over the pseudo-time T = b^2 / 2, solved on the flow's own mesh:
-//     phi - T laplacian(phi) = phi0,     phi0 = (sum of the cell's deposits) / V_c
-// Its Green's function (exp(-r/b)-like tails) has the variance 2T = b^2 along each direction of the
-// mesh, b the kernel width (coupling/kernelWidth d). The boundaries are those of the mesh's
+// The kernel is one backward-Euler step of the diffusion equation d(phi)/d(tau) = div(D grad phi)
+// over a unit pseudo-time, solved on the flow's own mesh:
+//     phi - div(D grad phi) = phi0,     phi0 = (sum of the cell's deposits) / V_c
+// with D = diag(b^2, b_v^2, b^2) / 2: its Green's function (exp(-r/b)-like tails) has the variance
+// b^2 along the bed (x, and z in 3D) and b_v^2 across it (y). The porous bed uses it along the bed
+// only (b = coupling/kernelWidth d, b_v = 0): across the bed's surface an exponential tail would
+// carry the bed's drag coefficient, 10^4 times what stops the air, several b_v into the air above
+// it (docs/coupling.md, "The grain-to-mesh mapping"); GrainFlowExchange spreads the grains across
+// the bed with a compact stencil instead. The boundaries are those of the mesh's
 // patches: zero gradient on walls and the top (nothing leaves), cyclic across the periodic ones,
 // processor patches between ranks (a kernel that crosses a rank's border is spread into the next
 // rank's cells by the same linear solve), none across the empty front and back of a 2D mesh.
@@ -28,8 +32,9 @@ namespace entrain
 class KernelSmoothing
 {
 public:
-    // width [m]: b, the kernel's standard deviation along each direction; 0: no smoothing.
-    KernelSmoothing(const Foam::fvMesh& mesh, double width);
+    // width, height [m]: b and b_v, the kernel's standard deviations along the bed and across
+    // it (0 and 0: no smoothing).
+    KernelSmoothing(const Foam::fvMesh& mesh, double width, double height = -1);
 
     // In: the sums of the deposits per cell (extensive: m^3, N s, ...). Out: the smoothed density
     // per unit volume, whose integral equals the deposits' total to round-off (all ranks).
@@ -37,10 +42,11 @@ public:
     void smooth(Foam::vectorField& values) const;
 
     double width() const { return width_; }
+    double height() const { return height_; }
 
 private:
     const Foam::fvMesh& mesh_;
-    double width_;
+    double width_, height_;
     Foam::dictionary solver_;
 
     template <class Type> void smoothField(Foam::Field<Type>& values) const;

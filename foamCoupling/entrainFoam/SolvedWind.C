@@ -377,9 +377,11 @@ void SolvedWind<D>::attach(dem::Simulation<D>& sim, const dem::BedSummary& bed,
     {
         loadSpinUp();
     }
-    exchange_ = porous() ? std::make_unique<GrainFlowExchange<D>>(flow, sim.box(),
-                                                                  s_.coupling.kernelWidth * d, true)
-                         : std::make_unique<GrainFlowExchange<D>>(flow, sim.box(), z0);
+    exchange_ = porous()
+                    ? std::make_unique<GrainFlowExchange<D>>(
+                          flow, sim.box(),
+                          KernelWidths{s_.coupling.kernelWidth * d, s_.coupling.kernelHeight * d})
+                    : std::make_unique<GrainFlowExchange<D>>(flow, sim.box(), z0);
     writeFoamFile();
     drag.useFluidVelocity(true);
     drag.useExposureRule(!porous());
@@ -647,9 +649,6 @@ template <int D> void SolvedWind<D>::writeProfile()
                << " d below the surface, R^2 = " << format(fitQuality_, 5).c_str() << Foam::endl;
 }
 
-// [-] the densest packing of equal spheres (Kepler's, pi / sqrt(18))
-constexpr double densestPacking = 0.7405;
-
 // The porous bed: the solids mapped from the grains, and the body force that makes the wall and the
 // grains carry rho u*^2 A, f = u*^2 A / (sum of alpha V).
 template <int D> void SolvedWind<D>::drivePorousFlow(dem::Simulation<D>& sim, const Ranks<D>& ranks)
@@ -676,9 +675,9 @@ template <int D> void SolvedWind<D>::drivePorousFlow(dem::Simulation<D>& sim, co
         {
             Foam::Warning << "coupling/kernelWidth " << s_.coupling.kernelWidth
                           << " d: a cell's solid fraction is " << format(largestSolidFraction_, 3)
-                          << ", above the densest packing of spheres (0.74): the kernel is "
-                             "narrow against the cells, and the drag law's voidage correction "
-                             "sees the grains' lattice"
+                          << ", above the densest packing of spheres (0.74), to which the flow "
+                             "and the drag laws bound it: the kernel is narrow against the cells "
+                             "(the mapping sees the grains' lattice)"
                           << Foam::endl;
         }
     }
@@ -689,7 +688,9 @@ template <int D> void SolvedWind<D>::drivePorousFlow(dem::Simulation<D>& sim, co
     flow.setBodyForce(restart_ ? restartBodyForce_ : uStar * uStar * area / flow.fluidVolume());
     Foam::Info << "Porous bed: the mesh from y = " << format(flow.bottom()).c_str()
                << " m (coupling/bedDepth " << s_.coupling.bedDepth << " d below the surface), "
-               << "kernel width " << s_.coupling.kernelWidth << " d, largest solid fraction of a "
+               << "kernel " << s_.coupling.kernelWidth << " d along the bed, each grain as a "
+               << "sphere of radius r + " << s_.coupling.kernelHeight
+               << " d across it, largest solid fraction of a "
                << "cell " << format(largestSolidFraction_, 3).c_str() << ", fluid volume "
                << format(flow.fluidVolume() / (area * flow.height()), 4).c_str()
                << " of the mesh's, body force " << format(flow.bodyForce()).c_str() << " m/s^2"

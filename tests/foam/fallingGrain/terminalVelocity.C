@@ -81,7 +81,8 @@ template <int D> int run(Foam::Time& runTime, bool twoWay, bool porous, const de
     drag.useExposureRule(!porous);
     sim.addForceHook([&](dem::Simulation<D>& s) { drag.apply(s); });
     const double cell = bounds.span().x() / 4; // (the meshes have 4 cells along x)
-    auto made = porous ? std::make_unique<entrain::GrainFlowExchange<D>>(flow, box, cell, true)
+    auto made = porous ? std::make_unique<entrain::GrainFlowExchange<D>>(
+                             flow, box, entrain::KernelWidths{cell, cell})
                        : std::make_unique<entrain::GrainFlowExchange<D>>(flow, box, diameter / 30);
     entrain::GrainFlowExchange<D>& exchange = *made;
 
