@@ -2,8 +2,8 @@
 # the wind's streamwise velocity in and above the bed, the bed's surface as the fluid fraction's
 # contour, the eddy viscosity, and the grains as spheres of their own radius. Load it in ParaView
 # (File > Load State..., a Python state) from this folder after ./Allrun, or render it headless:
-#     xvfb-run -a pvpython porousChannel.py [CASE] [OUT.png] [WIDTHxHEIGHT]
-# (defaults: this folder, CASE/postProcessing/porousChannel.png, 1600x900: the last time written).
+#     xvfb-run -a pvpython porousChannel.py CASE OUT.png [WIDTHxHEIGHT]     (1600x900 by default)
+# Both show the last time written.
 import glob
 import os
 import sys
@@ -96,12 +96,10 @@ def show(case, png=None, width=1600, height=900):
 
 
 if __name__ == "__main__":
-    here = os.path.dirname(os.path.abspath(__file__)) if "__file__" in globals() else os.getcwd()
-    case = sys.argv[1] if len(sys.argv) > 1 else here
-    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(case, "postProcessing", "porousChannel.png")
-    w, h = (int(v) for v in (sys.argv[3] if len(sys.argv) > 3 else "1600x900").split("x"))
-    show(case, out, w, h)
-    print("porousChannel.py: wrote %s (%dx%d)" % (out, w, h))
-else:
-    # loaded as a state in ParaView's GUI: the folder it was loaded from
-    show(os.getcwd())
+    if len(sys.argv) > 2:  # pvpython porousChannel.py CASE OUT.png [WIDTHxHEIGHT]
+        w, h = (int(v) for v in (sys.argv[3] if len(sys.argv) > 3 else "1600x900").split("x"))
+        show(sys.argv[1], sys.argv[2], w, h)
+        print("porousChannel.py: wrote %s (%dx%d)" % (sys.argv[2], w, h))
+    else:  # loaded as a state in ParaView's GUI, or pvpython porousChannel.py [CASE]
+        here = os.path.dirname(os.path.abspath(__file__)) if "__file__" in globals() else os.getcwd()
+        show(sys.argv[1] if len(sys.argv) > 1 and sys.argv[1] else here)

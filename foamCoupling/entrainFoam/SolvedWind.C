@@ -664,11 +664,12 @@ template <int D> void SolvedWind<D>::drivePorousFlow(dem::Simulation<D>& sim, co
         if (largestSolidFraction_ >= 1)
         {
             std::ostringstream msg;
-            msg << s_.coupling.kernelWidth << " d gives a cell a solid fraction of "
+            msg << s_.coupling.kernelWidth << " d (and coupling/kernelHeight "
+                << s_.coupling.kernelHeight << " d) gives a cell a solid fraction of "
                 << format(largestSolidFraction_, 3)
-                << " (more than the cell holds): widen the kernel or coarsen the mesh "
-                   "(system/blockMeshDict) so that the kernel spreads each grain over more than "
-                   "its own volume";
+                << " (more than the cell holds): widen the kernel (kernelWidth along the bed, "
+                   "kernelHeight across it) or coarsen the mesh (system/blockMeshDict) so that "
+                   "each grain is spread over more than its own volume";
             throw dem::InputError("coupling/kernelWidth", msg.str());
         }
         if (largestSolidFraction_ > densestPacking)

@@ -44,7 +44,7 @@ def plot(case, output=None):
     ax.set_ylabel("height above the bed's surface [d]")
     ax.set_yscale("symlog", linthresh=1)
     ax.axhline(0, color="grey", lw=0.5)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="lower right")
     ax2.plot([r[2] for r in rows], [r[0] for r in rows], "-")
     ax2.set_xlabel("fluid fraction")
     # the eddy viscosity against the log law's kappa u* (z - zero plane), both in kappa u* d

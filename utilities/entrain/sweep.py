@@ -17,24 +17,38 @@ def bagnold(d):
     return 0.1 * math.sqrt((RHO_P - RHO_F) / RHO_F * G * d)
 
 
+def shields(u_star, d):
+    """The Shields number rho_f u*^2 / ((rho_p - rho_f) g d) of a friction velocity [m/s]; d [m]."""
+    return RHO_F * u_star ** 2 / ((RHO_P - RHO_F) * G * d)
+
+
 def shao_lu(d):
     """Shao & Lu (2000): u*t = sqrt(A_N (rho_p g d / rho_f + gamma / (rho_f d))), A_N = 0.0123,
     gamma = 3e-4 kg/s^2 [m/s]; d [m]."""
     return math.sqrt(0.0123 * (RHO_P * G * d / RHO_F + 3e-4 / (RHO_F * d)))
 
 
-def sub_case_settings(diameter_um):
+# The search's bracket as multiples of Bagnold's u*t, by wind: the paper's log law lifts grains
+# below Bagnold's value; the momentum-consistent winds (the drag-partition log law, the porous
+# bed) put 200 um sand near 1 m/s, five times Bagnold's (docs/entrainment.md, docs/coupling.md).
+BRACKETS = dict(logLaw=(0.25, 1.25), dragPartition=(1.0, 8.0), porous=(1.0, 8.0))
+
+
+def sub_case_settings(diameter_um, wind="logLaw"):
     """particles/diameter [m], the window endTime [s] (0.2 s at 200 µm, in proportion to d) and
-    the search's bracket [m/s] (a quarter to 1.25 times Bagnold's u*t) of one diameter."""
+    the search's bracket [m/s] (BRACKETS times Bagnold's u*t) of one diameter under a wind."""
+    if wind not in BRACKETS:
+        raise ValueError("unknown wind %r: one of %s" % (wind, ", ".join(BRACKETS)))
     d = diameter_um * 1e-6
+    low, high = BRACKETS[wind]
     return dict(diameter=d, endTime=round(0.2 * diameter_um / 200, 4),
-                lower=round(0.25 * bagnold(d), 4), upper=round(1.25 * bagnold(d), 4))
+                lower=round(low * bagnold(d), 4), upper=round(high * bagnold(d), 4))
 
 
 def settings_main(argv=None):
-    """Prints `diameter endTime lower upper` of one diameter [µm], for the case's Allrun."""
+    """Prints `diameter endTime lower upper` of one diameter [µm] (and wind), for the Allrun."""
     argv = sys.argv[1:] if argv is None else argv
-    s = sub_case_settings(float(argv[0]))
+    s = sub_case_settings(float(argv[0]), *(argv[1:2]))
     print("%.6g %.6g %.6g %.6g" % (s["diameter"], s["endTime"], s["lower"], s["upper"]))
 
 
@@ -50,7 +64,8 @@ def collect(folder):
         rows.append(dict(diameter=d, uStarThreshold=t["uStarThreshold"], lower=t["lower"],
                          upper=t["upper"], bagnold=bagnold(d), shaoLu=shao_lu(d),
                          ratioBagnold=t["uStarThreshold"] / bagnold(d),
-                         ratioShaoLu=t["uStarThreshold"] / shao_lu(d)))
+                         ratioShaoLu=t["uStarThreshold"] / shao_lu(d),
+                         shields=shields(t["uStarThreshold"], d)))
     return rows
 
 
@@ -66,14 +81,15 @@ def main(argv=None):
     out = folder / "postProcessing"
     out.mkdir(exist_ok=True)
     columns = ["diameter", "uStarThreshold", "lower", "upper", "bagnold", "shaoLu",
-               "ratioBagnold", "ratioShaoLu"]
+               "ratioBagnold", "ratioShaoLu", "shields"]
     write_csv(out / "diameterSweep.csv", columns, rows,
               formats=dict(uStarThreshold="%.4f", lower="%.4f", upper="%.4f", bagnold="%.4f",
-                           shaoLu="%.4f", ratioBagnold="%.3f", ratioShaoLu="%.3f"))
+                           shaoLu="%.4f", ratioBagnold="%.3f", ratioShaoLu="%.3f",
+                           shields="%.4f"))
     for r in rows:
         print("d = %3.0f um: u*t = %.3f m/s (%.3f-%.3f), Bagnold %.3f (ratio %.2f), Shao & Lu "
-              "%.3f (ratio %.2f)" % (r["diameter"] * 1e6, r["uStarThreshold"], r["lower"],
-                                     r["upper"], r["bagnold"], r["ratioBagnold"], r["shaoLu"],
-                                     r["ratioShaoLu"]))
+              "%.3f (ratio %.2f), Shields %.4f"
+              % (r["diameter"] * 1e6, r["uStarThreshold"], r["lower"], r["upper"], r["bagnold"],
+                 r["ratioBagnold"], r["shaoLu"], r["ratioShaoLu"], r["shields"]))
     plots.diameter_sweep(rows, out / "diameterSweep.png", bagnold, shao_lu)
     print("plotSweep: wrote %s/diameterSweep.csv and diameterSweep.png" % out)

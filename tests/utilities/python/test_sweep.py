@@ -26,3 +26,16 @@ def test_sub_case_settings_scale_with_the_diameter():
     assert s["endTime"] == pytest.approx(0.4)
     assert s["lower"] == pytest.approx(0.25 * sweep.bagnold(4e-4), abs=1e-4)
     assert s["upper"] == pytest.approx(1.25 * sweep.bagnold(4e-4), abs=1e-4)
+
+
+@pytest.mark.parametrize("wind", ["dragPartition", "porous"])
+def test_the_momentum_consistent_winds_search_above_bagnold(wind):
+    s = sweep.sub_case_settings(200, wind)
+    assert s["lower"] == pytest.approx(sweep.bagnold(2e-4), abs=1e-4)
+    assert s["upper"] == pytest.approx(8 * sweep.bagnold(2e-4), abs=1e-4)
+    with pytest.raises(ValueError, match="unknown wind"):
+        sweep.sub_case_settings(200, "gusty")
+
+
+def test_shields_number_of_bagnolds_threshold_is_about_a_hundredth():
+    assert sweep.shields(sweep.bagnold(2e-4), 2e-4) == pytest.approx(0.01, rel=1e-3)
