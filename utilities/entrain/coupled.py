@@ -17,8 +17,9 @@ from . import plots
 from .files import read_json
 from .tables import write_csv
 
-# The winds of the case: coupling/mode, and twoWayPorous, twoWay with coupling/bed porous.
-MODES = ["prescribed", "oneWay", "twoWay", "twoWayPorous"]
+# The winds of the case: coupling/mode; dragPartition, prescribed with wind/profile dragPartition;
+# twoWayPorous, twoWay with coupling/bed porous.
+MODES = ["prescribed", "dragPartition", "oneWay", "twoWay", "twoWayPorous"]
 
 
 def shields(u_star, diameter=200e-6, rho_p=2650.0, rho_f=1.225, g=9.81):

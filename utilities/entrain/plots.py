@@ -317,7 +317,7 @@ def coupled_comparison(found, png, bed):
     plt.close(fig)
 
 
-def diameter_sweep(rows, png, bagnold, shao_lu):
+def diameter_sweep(rows, png, bagnold, shao_lu, wind="prescribed wind"):
     """u*t against the grain diameter beside two empirical laws (functions of d [m])."""
     plt = pyplot(png)
     if plt is None:
@@ -328,7 +328,7 @@ def diameter_sweep(rows, png, bagnold, shao_lu):
     ax.errorbar(ds, [r["uStarThreshold"] for r in rows],
                 yerr=[[r["uStarThreshold"] - r["lower"] for r in rows],
                       [r["upper"] - r["uStarThreshold"] for r in rows]],
-                fmt="o", color="C0", capsize=3, label="this solver (prescribed wind, 2D)")
+                fmt="o", color="C0", capsize=3, label="this solver (%s, 2D)" % wind)
     ax.plot(fine, [bagnold(d * 1e-6) for d in fine], "--", color="C1", label="Bagnold (1941)")
     ax.plot(fine, [shao_lu(d * 1e-6) for d in fine], ":", color="C2", label="Shao & Lu (2000)")
     ax.set_xlabel("grain diameter d [µm]")

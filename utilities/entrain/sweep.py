@@ -91,5 +91,7 @@ def main(argv=None):
               "%.3f (ratio %.2f), Shields %.4f"
               % (r["diameter"] * 1e6, r["uStarThreshold"], r["lower"], r["upper"], r["bagnold"],
                  r["ratioBagnold"], r["shaoLu"], r["ratioShaoLu"], r["shields"]))
-    plots.diameter_sweep(rows, out / "diameterSweep.png", bagnold, shao_lu)
+    winds = {"dragPartition": "drag-partition log law", "porous": "porous bed, twoWay"}
+    plots.diameter_sweep(rows, out / "diameterSweep.png", bagnold, shao_lu,
+                         winds.get(folder.resolve().name, "prescribed wind"))
     print("plotSweep: wrote %s/diameterSweep.csv and diameterSweep.png" % out)
