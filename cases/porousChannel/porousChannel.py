@@ -27,7 +27,6 @@ def show(case, png=None, width=1600, height=900):
     flow.UpdatePipeline(t)
     x0, x1, y0, _, _, z1 = flow.GetDataInformation().GetBounds()
     grains.UpdatePipeline(t)
-    top = grains.GetDataInformation().GetBounds()[3]
     d = 2.0 * grains.PointData["radius"].GetRange()[1]
 
     def inFront(source):
@@ -74,18 +73,18 @@ def show(case, png=None, width=1600, height=900):
         grainDisplay = pv.Show(spheres, view)
         pv.ColorBy(grainDisplay, None)
         grainDisplay.DiffuseColor = grainDisplay.AmbientColor = [0.87, 0.74, 0.50]
-        grainDisplay.Opacity = 0.5
+        grainDisplay.Opacity = 0.85
         views.append(view)
 
-    # Both views look at the bed and the first 25 d of air above it, the whole length.
-    y1 = top + 25 * d
+    # Both views show the whole length of the bed (85 % of the width, the colour bar beside it),
+    # from the mesh's bottom up as far as that width allows.
+    scale = 0.5 * (x1 - x0) / 0.85 * (height / 2) / width  # half the visible height
     for view in views:
-        cx, cy = 0.5 * (x0 + x1), 0.5 * (y0 + y1)
-        view.CameraFocalPoint = [cx, cy, 0.0]
+        cx, cy = 0.5 * (x0 + x1) + 0.06 * (x1 - x0), y0 + 0.98 * scale
         view.CameraPosition = [cx, cy, z1 + 10 * (x1 - x0)]
         view.CameraFocalPoint = [cx, cy, z1]
         view.CameraViewUp = [0.0, 1.0, 0.0]
-        view.CameraParallelScale = max(0.55 * (y1 - y0), 0.5 * (x1 - x0) * height / 2 / width / 0.85)
+        view.CameraParallelScale = scale
     layout = pv.CreateLayout("porousChannel")
     layout.SplitVertical(0, 0.5)
     layout.AssignView(1, views[0])

@@ -23,7 +23,10 @@ w, h, _ = image.GetDimensions()
 pixels = vtk_to_numpy(image.GetPointData().GetScalars())[:, :3]
 colours = np.unique(pixels, axis=0)
 background = np.all(pixels == 255, axis=1).mean()
-sand = np.all(np.abs(pixels.astype(int) - [222, 189, 128]) < 40, axis=1).mean()
+# the grains' sand colour, shaded: red over green over blue, warm and bright (the colour map's
+# viridis and the white background are neither)
+r, g, b = (pixels[:, k].astype(int) for k in range(3))
+sand = ((r > g) & (g > b) & (r - b > 40) & (r > 120) & (r < 250)).mean()
 print("checkPorousView: %s %dx%d, %d colours, %.0f %% background, %.1f %% sand-coloured"
       % (png, w, h, len(colours), 100 * background, 100 * sand))
 failures = []
@@ -33,7 +36,7 @@ if len(colours) < 50:
     failures.append("%d colours: the flow's colour map is not drawn" % len(colours))
 if background > 0.5:
     failures.append("%.0f %% background: the channel does not fill the views" % (100 * background))
-if sand < 0.005:
+if sand < 0.01:
     failures.append("no grains drawn in front of the flow")
 if failures:
     print("checkPorousView: FAIL: " + "; ".join(failures))
