@@ -142,10 +142,10 @@ void GrainFlowExchange<D>::buildStencils(const dem::Particles<D>& p, std::size_t
             s.weight[0] = total = 1.0;
             s.size = 1;
         }
+        // (the part beyond the mesh's bottom or top goes to the cells inside it)
         for (int k = 0; k < s.size; ++k)
         {
-            s.weight[k] /=
-                total; // the part beyond the mesh's bottom or top goes to the cells in it
+            s.weight[k] /= total;
         }
     }
 }
