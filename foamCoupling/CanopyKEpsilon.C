@@ -38,9 +38,9 @@ CanopyKEpsilon<Basic>::CanopyKEpsilon(const alphaField& alpha, const rhoField& r
     : Foam::RASModels::kEpsilon<Basic>(alpha, rho, U, alphaRhoPhi, phi, transport, propertiesName,
                                        type),
       betaP_(coefficient("betaP", this->coeffDict_, 1.0)),
-      betaD_(coefficient("betaD", this->coeffDict_, 5.03)),
-      Ceps4_(coefficient("Ceps4", this->coeffDict_, 0.78)),
-      Ceps5_(coefficient("Ceps5", this->coeffDict_, 0.78)),
+      betaD_(coefficient("betaD", this->coeffDict_, 5.1)),
+      Ceps4_(coefficient("Ceps4", this->coeffDict_, 0.9)),
+      Ceps5_(coefficient("Ceps5", this->coeffDict_, 0.9)),
       kappa_(coefficient("kappa", this->coeffDict_, 0.41)),
       limitLengthScale_(this->coeffDict_.lookupOrAddDefault("limitLengthScale", Foam::Switch(true)))
 {

@@ -38,16 +38,17 @@
 // Usage (canopyKEpsilonCoeffs, besides kEpsilon's Cmu, C1, C2, sigmak, sigmaEps):
 //     property  meaning                                   unit  default
 //     betaP     fraction of the drag's work turned into k  -    1.0   (Sanz 2003)
-//     betaD     short-circuit of the cascade               -    5.03  (Sanz 2003)
-//     Ceps4     epsilon's source coefficient               -    0.78  (Sanz 2003)
-//     Ceps5     epsilon's sink coefficient                 -    0.78  (Sanz 2003)
+//     betaD     short-circuit of the cascade               -    5.1   (Sanz 2003)
+//     Ceps4     epsilon's source coefficient               -    0.9   (Sanz 2003)
+//     Ceps5     epsilon's sink coefficient                 -    0.9   (Sanz 2003)
 //     limitLengthScale  epsilon raised to the log layer's    -    on
 //                       bound above the bed's surface
 //     kappa     von Karman's constant of the bound          -    0.41
 // Sanz (2003), Boundary-Layer Meteorol. 108, 191-197, derived the four from the standard model's
-// constants and the canopy's measured k and mixing length; Katul et al. (2004), Boundary-Layer
-// Meteorol. 113, 81-109, Table 1, list them beside Green's (1, 4, 1.5, 1.5) and Liu's
-// (1, 4, 1.5, 0.6). They were made for leaves and stems; for a packed bed of grains they are a
+// constants and the canopy's measured k and mixing length; they are used as Katul et al. (2004),
+// Boundary-Layer Meteorol. 113, 81-109, list them, and as Viana Parente Lopes, Palma & Silva
+// Lopes (2021), J. Fluid Mech. 910, A1, Table 1, tabulate them beside Green's (1992) 1, 4, 1.5,
+// 1.5. They were made for leaves and stems; for a packed bed of grains they are a
 // stated choice, not a measurement (docs/coupling.md).
 #pragma once
 
