@@ -26,3 +26,7 @@ add_test(NAME utilities.python.unit
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(utilities.python.unit PROPERTIES LABELS utilities TIMEOUT 300
                      ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
+add_test(NAME utilities.gustTakeoff.synthetic
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testGustTakeoff ${CMAKE_SOURCE_DIR})
+set_tests_properties(utilities.gustTakeoff.synthetic PROPERTIES LABELS utilities TIMEOUT 300
+                     ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")

@@ -330,8 +330,9 @@ def coupled_comparison(found, png, bed):
     plt.close(fig)
 
 
-def diameter_sweep(rows, png, bagnold, shao_lu, wind="prescribed wind"):
-    """u*t against the grain diameter beside two empirical laws (functions of d [m])."""
+def diameter_sweep(rows, png, bagnold, shao_lu, wind="prescribed wind", beside=()):
+    """u*t against the grain diameter beside two empirical laws (functions of d [m]); beside:
+    the rows of another sweep (the mean wind's, beside a sweep with gusts), drawn open."""
     plt = pyplot(png)
     if plt is None:
         return
@@ -342,6 +343,9 @@ def diameter_sweep(rows, png, bagnold, shao_lu, wind="prescribed wind"):
                 yerr=[[r["uStarThreshold"] - r["lower"] for r in rows],
                       [r["upper"] - r["uStarThreshold"] for r in rows]],
                 fmt="o", color="C0", capsize=3, label="this solver (%s, 2D)" % wind)
+    if beside:
+        ax.plot([r["diameter"] * 1e6 for r in beside], [r["uStarThreshold"] for r in beside], "s",
+                color="C3", mfc="none", label="the same wind without gusts (bisection)")
     ax.plot(fine, [bagnold(d * 1e-6) for d in fine], "--", color="C1", label="Bagnold (1941)")
     ax.plot(fine, [shao_lu(d * 1e-6) for d in fine], ":", color="C2", label="Shao & Lu (2000)")
     ax.set_xlabel("grain diameter d [µm]")
@@ -392,4 +396,53 @@ def winds_comparison(rows, png):
     ax.grid(alpha=0.3, axis="y")
     fig.tight_layout()
     fig.savefig(png, dpi=120)
+    plt.close(fig)
+
+
+def gust_takeoff(events, rows, png):
+    """gustTakeoff's distributions: the take-off angle and vertical velocity of every event and
+    the response times of the runs, per ratio of the threshold, gusts against the mean wind."""
+    plt = pyplot(png)
+    if plt is None:
+        return
+    ratios = sorted({r["ratio"] for r in rows})
+    winds = list(dict.fromkeys(r["wind"] for r in rows))
+    colour = dict(gusts="C0", mean="C3")
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    styles = ["-", "--", ":", "-."]
+    for k, ratio in enumerate(ratios):
+        for wind in winds:
+            mine = [e for e in events if e["wind"] == wind and e["ratio"] == ratio]
+            if not mine:
+                continue
+            label = "%s, %.3g u*t (%d)" % (wind, ratio, len(mine))
+            for ax, column, bins in ((axes[0], "angleDeg", np.linspace(0, 90, 19)),
+                                     (axes[1], "uy", None)):
+                values = [e[column] for e in mine]
+                ax.hist(values, bins=bins if bins is not None else 15, density=True,
+                        histtype="step", color=colour.get(wind, "C2"),
+                        ls=styles[k % len(styles)], label=label)
+    for k, ratio in enumerate(ratios):
+        for j, wind in enumerate(winds):
+            first = {}
+            for e in events:
+                if e["wind"] == wind and e["ratio"] == ratio:
+                    key = e["seed"]
+                    first[key] = min(first.get(key, math.inf), e["time"])
+            x = [k + (j - 0.5 * (len(winds) - 1)) * 0.2] * len(first)
+            axes[2].plot(x, sorted(first.values()), "o", color=colour.get(wind, "C2"),
+                         mfc="none", label=wind if k == 0 else None)
+    axes[0].set_xlabel("take-off angle [deg]")
+    axes[0].set_ylabel("probability density")
+    axes[1].set_xlabel("vertical take-off velocity u_y [m/s]")
+    axes[2].set_xticks(range(len(ratios)), ["%.3g u*t" % r for r in ratios])
+    axes[2].set_ylabel("response time (first take-off of a run) [s]")
+    axes[2].set_yscale("log")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    axes[2].legend(fontsize=8)
+    fig.suptitle("Take-off with gusts and in the mean wind, at multiples of each one's u*t")
+    fig.tight_layout()
+    fig.savefig(png, dpi=110)
     plt.close(fig)

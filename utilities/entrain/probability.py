@@ -3,7 +3,7 @@ a threshold estimator for comparing two settings more finely than one bisection 
 
 usage: utilities/entrainmentProbability OUT --uStar LO:HI:N --case LABEL=DIR [--case ...]
                                         [--seeds K] [--jobs N] [--runner CMD] [--tables-only]
-                                        [--resamples N]
+                                        [--resamples N] [--threshold DIR]
 
 Near u*t the grains' paths are chaotic: a change far below a search's tolerance (another time
 step, a grain put to sleep and woken) redraws which grain leaves first and when, so whether a
@@ -39,6 +39,10 @@ The solver is not part of that check: after a change of entrainFoam, remove OUT/
                      the joint shift (m/s and % of the first label's mean u50), its intervals,
                      and the cost ratio per bed
   probability.png    the take-offs (0/1) and fitted laws against u*, a panel per bed
+--threshold DIR (one case only) also writes the case's u50 in a threshold search's interface
+(DESIGN section 9), so the tables and plots of the searches read it: DIR/threshold.json
+(uStarThreshold = u50, lower and upper = its 95 % interval, probability true, the 68 % interval,
+w, trials) and DIR/threshold.csv (uStar,entrained,responseTime,seed of every trial).
 """
 
 import argparse
@@ -366,6 +370,19 @@ def read_csv(path):
     return rows
 
 
+def write_threshold(summary, rows, folder):
+    """The one case's u50 as a threshold search's threshold.json and threshold.csv in folder."""
+    f = summary["cases"][summary["labels"][0]][0]
+    folder.mkdir(parents=True, exist_ok=True)
+    write_json(folder / "threshold.json", dict(
+        uStarThreshold=f["u50"], lower=f["lower95"], upper=f["upper95"],
+        tolerance=f["upper95"] - f["lower95"], trials=f["trials"], probability=True,
+        lower68=f["lower68"], upper68=f["upper68"], width=f["width"]))
+    ordered = sorted(rows, key=lambda r: (r["uStar"], r.get("seed") or 0))
+    write_csv(folder / "threshold.csv", ["uStar", "entrained", "responseTime", "seed"], ordered,
+              formats=dict(uStar="%.6f"))
+
+
 def report(summary):
     for label in summary["labels"]:
         for f in summary["cases"][label]:
@@ -402,6 +419,9 @@ def main(argv=None):
     ap.add_argument("--resamples", type=int, default=200,
                     help="parametric-bootstrap draws that calibrate the intervals (200; 0: the "
                          "chi-squared limit)")
+    ap.add_argument("--threshold", type=Path, default=None,
+                    help="one case only: also write DIR/threshold.json and threshold.csv (u50 in "
+                         "a threshold search's interface)")
     a = ap.parse_args(argv)
     out = Path(a.out).resolve()
     try:
@@ -409,6 +429,8 @@ def main(argv=None):
         groups = parse_cases(a.case)
         if a.jobs < 1 or a.resamples < 0 or a.seeds < 0:
             raise ProbabilityError("--jobs must be >= 1, --resamples and --seeds >= 0")
+        if a.threshold is not None and sum(len(f) for _, f in groups) != 1:
+            raise ProbabilityError("--threshold wants exactly one --case")
         seeds = list(range(1, a.seeds + 1)) if a.seeds else [None]
         if a.seeds:
             for _, folders in groups:
@@ -446,4 +468,6 @@ def main(argv=None):
         sys.exit("entrainmentProbability: %s" % e)
     write_json(out / "probability.json", summary)
     plots.probability(rows, summary, out / "probability.png", logistic, trials_of)
+    if a.threshold is not None:
+        write_threshold(summary, rows, a.threshold)
     report(summary)

@@ -33,24 +33,38 @@ def shao_lu(d):
 # below Bagnold's value; the momentum-consistent winds (the drag-partition log law, the porous
 # bed) put 200 um sand near 1 m/s, five times Bagnold's (docs/entrainment.md, docs/coupling.md).
 BRACKETS = dict(logLaw=(0.25, 1.25), dragPartition=(1.0, 8.0), porous=(1.0, 8.0))
+# With gusts (GUSTS=K ./Allrun) the threshold is the u* of 50 % take-off probability over a grid
+# of friction velocities, as multiples of Bagnold's u*t and its number of points. Both
+# momentum-consistent winds put the mean threshold at 5.3-5.6 times Bagnold's at every diameter
+# (README.md), and the gusts lowered the 80 d bed's by 4-7 % (docs/gusts.md): six points 5.5 %
+# apart from 4.4 to 5.9 times Bagnold's hold the whole rise of the probability. The paper's log
+# law has no such constant ratio (0.38-1.10 of Bagnold's over the sweep), so it has no grid.
+GUST_GRIDS = dict(dragPartition=(4.4, 5.9, 6), porous=(4.4, 5.9, 6))
 
 
 def sub_case_settings(diameter_um, wind="logLaw"):
-    """particles/diameter [m], the window endTime [s] (0.2 s at 200 µm, in proportion to d) and
-    the search's bracket [m/s] (BRACKETS times Bagnold's u*t) of one diameter under a wind."""
+    """particles/diameter [m], the window endTime [s] (0.2 s at 200 µm, in proportion to d), the
+    search's bracket [m/s] (BRACKETS times Bagnold's u*t) of one diameter under a wind, and the
+    grid of u* with gusts (GUST_GRIDS; None for a wind without one)."""
     if wind not in BRACKETS:
         raise ValueError("unknown wind %r: one of %s" % (wind, ", ".join(BRACKETS)))
     d = diameter_um * 1e-6
     low, high = BRACKETS[wind]
+    grid = None
+    if wind in GUST_GRIDS:
+        first, last, n = GUST_GRIDS[wind]
+        grid = "%.4g:%.4g:%d" % (first * bagnold(d), last * bagnold(d), n)
     return dict(diameter=d, endTime=round(0.2 * diameter_um / 200, 4),
-                lower=round(low * bagnold(d), 4), upper=round(high * bagnold(d), 4))
+                lower=round(low * bagnold(d), 4), upper=round(high * bagnold(d), 4), grid=grid)
 
 
 def settings_main(argv=None):
-    """Prints `diameter endTime lower upper` of one diameter [µm] (and wind), for the Allrun."""
+    """Prints `diameter endTime lower upper grid` of one diameter [µm] (and wind), for the
+    Allrun; grid is LO:HI:N for entrainmentProbability, or - where the wind has none."""
     argv = sys.argv[1:] if argv is None else argv
     s = sub_case_settings(float(argv[0]), *(argv[1:2]))
-    print("%.6g %.6g %.6g %.6g" % (s["diameter"], s["endTime"], s["lower"], s["upper"]))
+    print("%.6g %.6g %.6g %.6g %s" % (s["diameter"], s["endTime"], s["lower"], s["upper"],
+                                      s["grid"] or "-"))
 
 
 def collect(folder):
@@ -77,15 +91,21 @@ def earlier_rows(table):
 
 
 def main(argv=None):
-    """plotSweep [FOLDER] [--with CSV]: FOLDER (default: cases/diameterSweep) holds the sub-cases;
-    writes FOLDER/postProcessing/diameterSweep.csv and diameterSweep.png. --with adds the rows of
-    an earlier table (a sweep run in parts, on other machines) for the diameters that FOLDER has
-    no threshold of."""
+    """plotSweep [FOLDER] [--with CSV] [--beside CSV]: FOLDER (default: cases/diameterSweep) holds
+    the sub-cases; writes FOLDER/postProcessing/diameterSweep.csv and diameterSweep.png. --with
+    adds the rows of an earlier table (a sweep run in parts, on other machines) for the diameters
+    that FOLDER has no threshold of. --beside draws another sweep's table in the plot (the mean
+    wind's beside the same wind's with gusts); FOLDER named gusts is the sweep of its parent's
+    wind with gusts."""
     argv = list(sys.argv[1:] if argv is None else argv)
-    extra = []
+    extra, beside = [], []
     if "--with" in argv:
         k = argv.index("--with")
         extra = earlier_rows(argv[k + 1])
+        del argv[k:k + 2]
+    if "--beside" in argv:
+        k = argv.index("--beside")
+        beside = earlier_rows(argv[k + 1])
         del argv[k:k + 2]
     folder = Path(argv[0]) if argv else Path(__file__).resolve().parents[2] / "cases" / \
         "diameterSweep"
@@ -109,6 +129,11 @@ def main(argv=None):
               % (r["diameter"] * 1e6, r["uStarThreshold"], r["lower"], r["upper"], r["bagnold"],
                  r["ratioBagnold"], r["shaoLu"], r["ratioShaoLu"], r["shields"]))
     winds = {"dragPartition": "drag-partition log law", "porous": "porous bed, twoWay"}
-    plots.diameter_sweep(rows, out / "diameterSweep.png", bagnold, shao_lu,
-                         winds.get(folder.resolve().name, "prescribed wind"))
+    where = folder.resolve()
+    if where.name == "gusts":
+        wind = winds.get(where.parent.name, "prescribed wind") + ", with gusts (u50)"
+    else:
+        wind = winds.get(where.name, "prescribed wind")
+    plots.diameter_sweep(rows, out / "diameterSweep.png", bagnold, shao_lu, wind,
+                         beside=beside)
     print("plotSweep: wrote %s/diameterSweep.csv and diameterSweep.png" % out)

@@ -60,3 +60,33 @@ def test_plot_sweep_joins_an_earlier_table_for_the_diameters_it_lacks(tmp_path):
     assert [float(r["diameter"]) for r in rows] == [0.0002, 0.0005]
     assert [float(r["uStarThreshold"]) for r in rows] == [1.08, 1.7]
     assert (tmp_path / "postProcessing" / "diameterSweep.png").is_file()
+
+
+@pytest.mark.parametrize("wind", ["dragPartition", "porous"])
+def test_the_gusts_grid_spans_the_momentum_consistent_ratio_to_bagnold(wind):
+    # six u* from 4.4 to 5.9 times Bagnold's: the mean winds' 5.3-5.6 and 4-7 % below them
+    s = sweep.sub_case_settings(300, wind)
+    lo, hi, n = s["grid"].split(":")
+    assert float(lo) == pytest.approx(4.4 * sweep.bagnold(3e-4), rel=1e-3)
+    assert float(hi) == pytest.approx(5.9 * sweep.bagnold(3e-4), rel=1e-3)
+    assert int(n) == 6
+    assert sweep.sub_case_settings(300)["grid"] is None  # the paper's log law has none
+
+
+def test_plot_sweep_of_gusts_draws_the_mean_sweep_beside(tmp_path, capsys):
+    import json
+    gusts = tmp_path / "porous" / "gusts"
+    for um, u in ((200, 1.0), (500, 1.6)):
+        sub = gusts / ("d%d" % um) / "postProcessing" / "threshold"
+        sub.mkdir(parents=True)
+        (sub / "threshold.json").write_text(json.dumps(dict(uStarThreshold=u, lower=u - 0.05,
+                                                            upper=u + 0.05, probability=True)))
+    mean = tmp_path / "mean.csv"
+    mean.write_text("diameter,uStarThreshold,lower,upper,bagnold,shaoLu,ratioBagnold,"
+                    "ratioShaoLu,shields\n0.0002,1.08,1.07,1.09,0.206,0.259,5.2,4.2,0.28\n")
+    sweep.main([str(gusts), "--beside", str(mean)])
+    rows = list(csv.DictReader(open(gusts / "postProcessing" / "diameterSweep.csv")))
+    # the table is the gusts' sweep alone; the mean sweep only in the plot
+    assert [float(r["uStarThreshold"]) for r in rows] == [1.0, 1.6]
+    assert float(rows[0]["shields"]) == pytest.approx(sweep.shields(1.0, 2e-4), rel=1e-3)
+    assert (gusts / "postProcessing" / "diameterSweep.png").stat().st_size > 5000
