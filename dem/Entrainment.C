@@ -31,8 +31,24 @@ template <int D> std::size_t EntrainmentMonitor<D>::check(Simulation<D>& sim)
             !sleeping ? k
                       : static_cast<std::size_t>(k < awake->size() ? (*awake)[k]
                                                                    : (*fell)[k - awake->size()]);
-        if (p.entrained[i] || p.position[i][verticalAxis] - p.radius[i] <= surface_)
+        if (p.entrained[i] == Flight::airborne)
         {
+            if (atRest(sim, i))
+            {
+                p.entrained[i] = Flight::landed; // back in the bed
+            }
+            continue;
+        }
+        if (p.position[i][verticalAxis] - p.radius[i] <= surface_)
+        {
+            continue;
+        }
+        if (p.entrained[i] == Flight::landed)
+        {
+            if (!atRest(sim, i))
+            {
+                p.entrained[i] = Flight::airborne; // off again: recorded at its first take-off
+            }
             continue;
         }
         if (freeGrainsOnly_)
@@ -54,7 +70,7 @@ template <int D> std::size_t EntrainmentMonitor<D>::check(Simulation<D>& sim)
                 continue;
             }
         }
-        p.entrained[i] = 1;
+        p.entrained[i] = Flight::airborne;
         TakeoffEvent<D> e;
         e.time = sim.time();
         e.id = p.id[i];
@@ -70,19 +86,40 @@ template <int D> std::size_t EntrainmentMonitor<D>::check(Simulation<D>& sim)
     return found;
 }
 
+template <int D> bool EntrainmentMonitor<D>::atRest(const Simulation<D>& sim, std::size_t i)
+{
+    const auto& p = sim.particles();
+    const double r = p.radius[i];
+    const double rest = restSpeedFraction * std::sqrt(sim.gravity().norm() * 2.0 * r);
+    return p.velocity[i].squaredNorm() <= rest * rest &&
+           Space<D>::squaredNorm(p.angularVelocity[i]) * r * r <= rest * rest;
+}
+
 template <int D>
-void EntrainmentMonitor<D>::restore(Simulation<D>& sim, const std::vector<TakeoffEvent<D>>& events)
+void EntrainmentMonitor<D>::restore(Simulation<D>& sim, const std::vector<TakeoffEvent<D>>& events,
+                                    const std::vector<std::uint8_t>* flight)
 {
     events_ = events;
+    auto& p = sim.particles();
+    if (flight != nullptr)
+    {
+        if (flight->size() != p.size())
+        {
+            throw InputError("restart", "the flight flags of " + std::to_string(flight->size()) +
+                                            " grains do not match the bed's " +
+                                            std::to_string(p.size()));
+        }
+        p.entrained = *flight;
+        return;
+    }
     std::unordered_set<std::int64_t> ids;
     for (const auto& e : events)
     {
         ids.insert(e.id);
     }
-    auto& p = sim.particles();
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        p.entrained[i] = ids.count(p.id[i]) > 0;
+        p.entrained[i] = ids.count(p.id[i]) > 0 ? Flight::airborne : Flight::inBed;
     }
 }
 
@@ -339,7 +376,7 @@ Vec<D> WindDrag<D>::dragOn(const Law& law, const Turbulence& /*the held gusts*/,
     Vec<D> slip = -p.velocity[i];
     // An exposed bed grain feels the drag partition's share s of the log law (s = 1 with logLaw,
     // and the product is then exact), an entrained grain the log law itself.
-    const double share = p.entrained[i] ? 1.0 : factor_;
+    const double share = p.entrained[i] == Flight::airborne ? 1.0 : factor_;
     if (useFluid_)
     {
         slip += p.fluidVelocity[i];
@@ -363,9 +400,9 @@ Vec<D> WindDrag<D>::dragOn(const Law& law, const Turbulence& /*the held gusts*/,
         // the prescribed wind's shear, or the flow's at the grain's centre
         const double shear =
             useFluid_ ? p.fluidShear[i] : share * wind_.shear(p.position[i][verticalAxis]);
-        return drag +
-               lift.template force<D>(diameter, slip, shear, fluid_,
-                                      LiftGrain<D>{p.angularVelocity[i], p.entrained[i] != 0});
+        return drag + lift.template force<D>(
+                          diameter, slip, shear, fluid_,
+                          LiftGrain<D>{p.angularVelocity[i], p.entrained[i] == Flight::airborne});
     }
     return drag;
 }
@@ -477,7 +514,7 @@ PartitionSolution WindDrag<D>::solvePartition(const Simulation<D>& sim,
     for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
     {
         const double u = wind_.velocity(p.position[i][verticalAxis]);
-        if (exposure[i] > 0.0 && !p.entrained[i] && u > 0.0)
+        if (exposure[i] > 0.0 && p.entrained[i] != Flight::airborne && u > 0.0)
         {
             local.insert(local.end(), {static_cast<double>(p.id[i]),
                                        p.mass[i] / relaxationTime(p, i), 2.0 * p.radius[i], u});

@@ -52,15 +52,24 @@ public:
     {
     }
 
-    // Records this rank's grains that took off since the last call and flags them
-    // (particles().entrained); returns how many did.
+    // Records this rank's grains that took off since the last call and flags them airborne
+    // (particles().entrained, Flight); returns how many did. An airborne grain that has come to
+    // rest (atRest) is flagged landed: it is in the bed again for the wind, and when it rises
+    // again it is airborne again without a second record (DESIGN section 4: each entrained grain is
+    // recorded once).
     std::size_t check(Simulation<D>& sim);
+    // At rest: |v| and |omega| r at most restSpeedFraction sqrt(g d) (a tenth of the speed of a
+    // fall through half a diameter; 0 without gravity, when only a grain at rest exactly is).
+    static constexpr double restSpeedFraction = 0.1;
+    static bool atRest(const Simulation<D>& sim, std::size_t i);
 
     // This rank's events, in the order they were found.
     const std::vector<TakeoffEvent<D>>& events() const { return events_; }
     std::vector<TakeoffEvent<D>>& events() { return events_; }
-    // After a restart: the events so far, and the flags of the grains they name (by id).
-    void restore(Simulation<D>& sim, const std::vector<TakeoffEvent<D>>& events);
+    // After a restart: the events so far, and the flags of the grains they name (by id):
+    // airborne, or the written flags where the restart has them (flight, per grain).
+    void restore(Simulation<D>& sim, const std::vector<TakeoffEvent<D>>& events,
+                 const std::vector<std::uint8_t>* flight = nullptr);
     double surfaceHeight() const { return surface_; }
     bool freeGrainsOnly() const { return freeGrainsOnly_; }
     // This rank's grains whose bottom is above the surface now (airborne or rolling on top).
@@ -174,10 +183,10 @@ public:
     {
         std::fill(p.dragImpulse.begin(), p.dragImpulse.end(), Vec<D>::Zero());
     }
-    // The grains that feel the wind: exposed, or entrained (flying) ones.
+    // The grains that feel the wind: exposed, or airborne ones.
     static bool feelsWind(const Particles<D>& p, std::size_t i)
     {
-        return p.exposure[i] > 0.0 || p.entrained[i];
+        return p.exposure[i] > 0.0 || p.entrained[i] == Flight::airborne;
     }
     // [kg/s] the drag force per slip velocity of grain i at the given slip speed: m f(Re) / T_p
     // (the implicit part of the two-way exchange).

@@ -26,6 +26,10 @@ template <int D> ExposureMap<D>::ExposureMap(const Box<D>& box, double columnWid
 
 template <int D> void ExposureMap<D>::add(const Particles<D>& p, std::size_t i)
 {
+    if (i < p.entrained.size() && p.entrained[i] == Flight::airborne)
+    {
+        return; // a grain in flight shades none of the bed below it (and owns no column)
+    }
     // Visits every column whose centre lies in the plan of grain i, across the periodic sides.
     const double cz = D == 3 ? box_.length[2] / columns_[1] : 1.0;
     const double r = p.radius[i];

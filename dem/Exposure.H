@@ -2,7 +2,8 @@
 // from above (DESIGN §4). Computed with a height map: the box's plan (x in 2D, x–z in 3D) is cut
 // into columns narrower than a grain; in each column the grain whose upper surface is highest
 // there owns the column. A grain's exposed fraction is the share of its plan (its chord in 2D,
-// its projected disc in 3D) that it owns.
+// its projected disc in 3D) that it owns. Airborne grains (particles().entrained, Flight) are not
+// in the map: a grain flying over the bed takes no drag off the grains below it.
 #pragma once
 
 #include "Box.H"

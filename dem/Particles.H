@@ -13,6 +13,16 @@
 namespace dem
 {
 
+// Where a grain stands in the entrainment bookkeeping (particles().entrained; Entrainment.H).
+struct Flight
+{
+    static constexpr std::uint8_t inBed = 0;    // never taken off
+    static constexpr std::uint8_t airborne = 1; // taken off and not yet at rest again: it feels
+                                                // the wind whatever its exposure, and shades none
+    static constexpr std::uint8_t landed = 2;   // taken off and come to rest: the bed's rules
+                                                // again, and not counted again when it rises
+};
+
 // What storage-level code does with a per-grain array besides keeping it in step with the others
 // (Particles::forEachField). A flag names where the array goes, so that a new array is handled by
 // every such place once its row in the table says so.
@@ -82,7 +92,7 @@ public:
     std::vector<std::int64_t> id; // global id, unique and stable for the life of a grain
     // The wind's state of each grain (dem/Entrainment.H), carried with it to another rank:
     std::vector<double> exposure;         // [-] share of the grain's plan seen from above
-    std::vector<std::uint8_t> entrained;  // 1 once the grain has taken off
+    std::vector<std::uint8_t> entrained;  // Flight: in the bed, airborne, or landed again
     std::vector<VecD> fluidVelocity;      // [m/s] coupled modes: the flow at the grain's centre
     std::vector<VecD> dragImpulse;        // [N s] coupled modes: drag impulse since last cleared
     std::vector<double> solidFraction;    // [-] porous bed: the grains' volume fraction at the

@@ -180,11 +180,31 @@ double Output<D>::restore(dem::Simulation<D>& sim, dem::WindDrag<D>& drag,
         }
         drag.restoreGusts(lastSample, bedK, bedEpsilon);
     }
+    // Each grain's place in the entrainment bookkeeping (dem::Flight); a restart written before
+    // grains could land again has none, and its events give it (airborne, or in the bed).
+    std::vector<std::uint8_t> flight;
+    long flagged = 0;
+    const bool hasFlight = static_cast<bool>(in >> tag >> flagged) && tag == "flight";
+    if (hasFlight)
+    {
+        flight.resize(flagged);
+        for (auto& f : flight)
+        {
+            int v = 0;
+            in >> v;
+            f = static_cast<std::uint8_t>(v);
+        }
+        if (!in)
+        {
+            throw dem::BedFileError(restartFolder_ + "/run.dat", "is truncated (flight)");
+        }
+    }
     count_ = series;
     lastTime_ = sim.time();
     drag.restoreExposure(sim.particles(), fraction, lastUpdate);
     monitor = dem::EntrainmentMonitor<D>(surface, monitor.freeGrainsOnly());
-    monitor.restore(sim, readTakeoffCsv<D>(restartFolder_ + "/events.csv"));
+    monitor.restore(sim, readTakeoffCsv<D>(restartFolder_ + "/events.csv"),
+                    hasFlight ? &flight : nullptr);
     return zeroPlane;
 }
 
@@ -241,6 +261,12 @@ void Output<D>::writeRestart(const dem::Simulation<D>& whole, const dem::WindDra
                 os << (i < gust.size() ? gust[i][a] : 0.0) << (a + 1 < D ? ' ' : '\n');
             }
         }
+    }
+    const auto& flight = whole.particles().entrained;
+    os << "flight " << flight.size() << '\n';
+    for (std::size_t i = 0; i < flight.size(); ++i)
+    {
+        os << int(flight[i]) << ((i + 1) % 40 == 0 || i + 1 == flight.size() ? '\n' : ' ');
     }
     replaceFile(restartFolder_ + "/run.dat", os.str());
 }

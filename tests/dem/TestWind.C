@@ -209,6 +209,99 @@ TYPED_TEST(WindTest, TakeoffIsRecordedOnceWithItsSpeedAndAngle)
     EXPECT_EQ(e.id, sim.particles().id[0]);
 }
 
+TYPED_TEST(WindTest, AGrainInFlightShadesNoBedGrain)
+{
+    // A held bed grain and, one diameter above it (not touching), a held grain over it: in the
+    // bed the upper grain hides the lower one; airborne it does not, and both feel the wind;
+    // landed it is in the bed again and hides it.
+    constexpr int D = TypeParam::value;
+    EngineSettings<D> s;
+    s.gravity.setZero();
+    Simulation<D> sim(box<D>(10 * diameter, 20 * diameter, 10 * diameter), ContactParameters{}, s);
+    const auto bed = sim.addGrain(vec<D>(5 * diameter, radius, 5 * diameter), radius, density);
+    const auto over = sim.addGrain(vec<D>(5 * diameter, 4 * radius, 5 * diameter), radius, density);
+    sim.fixGrain(bed);
+    sim.fixGrain(over);
+    const LogLawWind wind{0.5, 0.4, diameter / 30.0, 0.0};
+    WindDrag<D> hook(wind, FluidProperties{}, 0.05 * diameter, 1, sim.box());
+    sim.addForceHook([&](Simulation<D>& sm) { hook.apply(sm); });
+    sim.setTimeStep(0.2 * sim.criticalTimeStep());
+    auto& p = sim.particles();
+    const FluidProperties f;
+    const double u = wind.velocity(radius);
+    const double bedDrag = grainMass() * u / drag::relaxationTime(density, diameter, f) *
+                           drag::schillerNaumann(diameter * u / f.kinematicViscosity);
+    for (const std::uint8_t flight : {Flight::inBed, Flight::airborne, Flight::landed})
+    {
+        p.entrained[over] = flight;
+        sim.step();
+        const bool shaded = flight != Flight::airborne;
+        EXPECT_EQ(p.exposure[bed], shaded ? 0.0 : 1.0) << "flight " << int(flight);
+        EXPECT_NEAR(p.force[bed][0], shaded ? 0.0 : bedDrag, 1e-9 * bedDrag)
+            << "flight " << int(flight);
+        EXPECT_GT(p.force[over][0], bedDrag) << "flight " << int(flight); // higher: more wind
+    }
+}
+
+TYPED_TEST(WindTest, AGrainThatComesToRestIsInTheBedAgainAndRecordedOnce)
+{
+    // A scripted grain (held, moving at its set velocity) under gravity: it takes off through
+    // the surface (recorded, airborne); at rest it has landed, wherever it is; moving again
+    // above the surface it is airborne again without a second record. At rest means |v| and
+    // |omega| r at most 0.1 sqrt(g d).
+    constexpr int D = TypeParam::value;
+    EngineSettings<D> s;
+    Simulation<D> sim(box<D>(10 * diameter, 40 * diameter, 10 * diameter), ContactParameters{}, s);
+    const double surface = 10 * diameter;
+    sim.addGrain(vec<D>(5 * diameter, surface - radius, 5 * diameter), radius, density);
+    sim.fixGrain(0);
+    auto& p = sim.particles();
+    p.velocity[0][verticalAxis] = 0.1;
+    sim.setTimeStep(0.5 * sim.criticalTimeStep());
+    EntrainmentMonitor<D> monitor(surface);
+    const double rest = 0.1 * std::sqrt(s.gravity.norm() * diameter);
+    auto advance = [&](double duration)
+    {
+        const double end = sim.time() + duration;
+        while (sim.time() < end)
+        {
+            sim.step();
+            monitor.check(sim);
+        }
+    };
+    advance(2 * diameter / 0.1);
+    ASSERT_EQ(monitor.events().size(), 1u);
+    EXPECT_EQ(p.entrained[0], Flight::airborne);
+    p.velocity[0][verticalAxis] = 1.01 * rest; // slow, but not at rest
+    advance(10 * sim.timeStep());
+    EXPECT_EQ(p.entrained[0], Flight::airborne);
+    p.velocity[0][verticalAxis] = 0.99 * rest; // at rest, above the surface
+    advance(10 * sim.timeStep());
+    EXPECT_EQ(p.entrained[0], Flight::landed);
+    p.velocity[0][verticalAxis] = 0.0;
+    p.angularVelocity[0] = Space<D>::zeroSpin();
+    if constexpr (D == 2)
+    {
+        p.angularVelocity[0] = 1.01 * rest / radius; // spinning in place is not at rest
+    }
+    else
+    {
+        p.angularVelocity[0][2] = 1.01 * rest / radius;
+    }
+    advance(10 * sim.timeStep());
+    EXPECT_EQ(p.entrained[0], Flight::airborne);
+    EXPECT_EQ(monitor.events().size(), 1u); // off again: recorded once
+    p.angularVelocity[0] = Space<D>::zeroSpin();
+    advance(10 * sim.timeStep());
+    EXPECT_EQ(p.entrained[0], Flight::landed);
+    p.velocity[0][verticalAxis] = -0.2; // falls back into the bed and rises out of it again
+    advance(diameter / 0.2);
+    p.velocity[0][verticalAxis] = 0.2;
+    advance(2 * diameter / 0.2);
+    EXPECT_EQ(p.entrained[0], Flight::airborne);
+    EXPECT_EQ(monitor.events().size(), 1u);
+}
+
 TYPED_TEST(WindTest, FreeGrainsOnlyCountsABondedGrainOnceItsBondIsBroken)
 {
     constexpr int D = TypeParam::value;

@@ -36,10 +36,12 @@ BRACKETS = dict(logLaw=(0.25, 1.25), dragPartition=(1.0, 8.0), porous=(1.0, 8.0)
 # With gusts (GUSTS=K ./Allrun) the threshold is the u* of 50 % take-off probability over a grid
 # of friction velocities, as multiples of Bagnold's u*t and its number of points. Both
 # momentum-consistent winds put the mean threshold at 5.3-5.6 times Bagnold's at every diameter
-# (README.md), and the gusts lowered the 80 d bed's by 4-7 % (docs/gusts.md): six points 5.5 %
-# apart from 4.4 to 5.9 times Bagnold's hold the whole rise of the probability. The paper's log
-# law has no such constant ratio (0.38-1.10 of Bagnold's over the sweep), so it has no grid.
-GUST_GRIDS = dict(dragPartition=(4.4, 5.9, 6), porous=(4.4, 5.9, 6))
+# (README.md), and the gusts lowered the 80 d bed's by 4-7 % (docs/gusts.md): points 5.5 % apart
+# from 4.4 times Bagnold's. The first sweep's six, to 5.9, missed the rise at 100 µm (one u* of
+# six with take-offs, under the drag partition); eight, to 6.5, hold it at every diameter (and
+# keep the six's trials). The paper's log law has no such constant ratio (0.38-1.10 of Bagnold's
+# over the sweep), so it has no grid.
+GUST_GRIDS = dict(dragPartition=(4.4, 6.5, 8), porous=(4.4, 6.5, 8))
 
 
 def sub_case_settings(diameter_um, wind="logLaw"):

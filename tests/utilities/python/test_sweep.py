@@ -64,12 +64,12 @@ def test_plot_sweep_joins_an_earlier_table_for_the_diameters_it_lacks(tmp_path):
 
 @pytest.mark.parametrize("wind", ["dragPartition", "porous"])
 def test_the_gusts_grid_spans_the_momentum_consistent_ratio_to_bagnold(wind):
-    # six u* from 4.4 to 5.9 times Bagnold's: the mean winds' 5.3-5.6 and 4-7 % below them
+    # eight u* from 4.4 to 6.5 times Bagnold's: the mean winds' 5.3-5.6 and 4-7 % either side
     s = sweep.sub_case_settings(300, wind)
     lo, hi, n = s["grid"].split(":")
     assert float(lo) == pytest.approx(4.4 * sweep.bagnold(3e-4), rel=1e-3)
-    assert float(hi) == pytest.approx(5.9 * sweep.bagnold(3e-4), rel=1e-3)
-    assert int(n) == 6
+    assert float(hi) == pytest.approx(6.5 * sweep.bagnold(3e-4), rel=1e-3)
+    assert int(n) == 8
     assert sweep.sub_case_settings(300)["grid"] is None  # the paper's log law has none
 
 
