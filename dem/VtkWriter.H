@@ -1,8 +1,8 @@
 // ParaView output of the grains and the bonds: VTK XML PolyData files (.vtp, ASCII) and a .pvd
 // series that lists them by time, so that ParaView opens the whole run as one time series.
 //   grains: points at the centres, with radius, velocity, angularVelocity, group (0 sand,
-//           1 crust), exposed (visible share), entrained (0 in the bed, 1 airborne, 2 landed: dem::Flight), id, rank (the MPI rank that
-//           owns the grain)
+//           1 crust), exposed (visible share), entrained (0 in the bed, 1 airborne, 2 landed:
+//           dem::Flight), id, rank (the MPI rank that owns the grain)
 //   bonds:  one line per intact bond, with force (on the first grain) [N], sigmaRatio =
 //   sigma/sigma_c,
 //           tauRatio = tau/tau_c; broken bonds leave the series at the step they break
