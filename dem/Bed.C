@@ -41,6 +41,14 @@ void BedParameters::validate(const std::string& prefix) const
     }
     requirePositive(prefix + "/maxSettleTime", maxSettleTime);
     requirePositive(prefix + "/checkTime", checkTime);
+    if (!(fixedBottom >= 0.0 && fixedBottom < cutHeight))
+    {
+        std::ostringstream msg;
+        msg << "must lie in [0, " << cutHeight << ") [d]: the held base must lie inside the bed "
+            << "(bed height " << prefix << "/cutHeight = " << cutHeight << " d), got "
+            << fixedBottom;
+        throw InputError(prefix + "/fixedBottom", msg.str());
+    }
 }
 
 void CrustParameters::validate(const std::string& prefix) const
@@ -402,9 +410,28 @@ BedSummary summarise(const Simulation<D>& sim, double nominalDiameter, double ze
         crust += g == Group::crust;
     }
     s.crustGrains = crust;
+    for (double m : p.inverseMass)
+    {
+        s.fixedGrains += m == 0.0;
+    }
     s.bonds = static_cast<long>(sim.intactBonds());
     s.bondRadius = sim.bonds().empty() ? 0.0 : sim.bonds().front().radius;
     return s;
+}
+
+template <int D> long holdBottom(Simulation<D>& sim, double depth)
+{
+    const auto& p = sim.particles();
+    long held = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (depth > 0.0 && p.position[i][verticalAxis] - p.radius[i] <= depth)
+        {
+            sim.fixGrain(i);
+            ++held;
+        }
+    }
+    return held;
 }
 
 template <int D>
@@ -463,5 +490,7 @@ template double installCrust(Simulation<2>&, const CrustParameters&, const Grain
                              std::uint64_t, double);
 template double installCrust(Simulation<3>&, const CrustParameters&, const GrainParameters&, double,
                              std::uint64_t, double);
+template long holdBottom(Simulation<2>&, double);
+template long holdBottom(Simulation<3>&, double);
 
 } // namespace dem

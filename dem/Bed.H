@@ -53,6 +53,11 @@ struct BedParameters
     double checkTime = 2e-4;            // [s] simulated time between calm checks
     bool quench = true;                 // stop grains that roll alone on the floor
     std::uint64_t seed = 1;
+    // [d] the grains whose bottom lies this far above the floor or less are held in place
+    // (holdBottom) when a run loads the bed: a rough, fixed base that the bed above cannot slide
+    // on as a whole. 0: none (the bed rests on the flat floor). Not part of the recipe: the bed
+    // is made as before, and held as it is loaded.
+    double fixedBottom = 0.0;
     void validate(const std::string& prefix = "bed") const;
 };
 
@@ -83,6 +88,7 @@ struct BedSummary
     long surfaceGrains = 0;
     long crustGrains = 0;
     long bonds = 0;
+    long fixedGrains = 0;      // held in place (bed/fixedBottom)
     double bondRadius = 0.0;   // [m]
     double maxSpeed = 0.0;     // [m/s]
     double creationTime = 0.0; // [s] wall time
@@ -146,6 +152,11 @@ BedSummary summarise(const Simulation<D>& sim, double nominalDiameter, double ze
 template <int D>
 double installCrust(Simulation<D>& sim, const CrustParameters& crust, const GrainParameters& g,
                     double surfaceHeight, std::uint64_t seed, double gravity = 9.81);
+
+// Holds in place (Simulation::fixGrain) every grain whose bottom (y - r) lies at most `depth` [m]
+// above the floor: a rough base of grains that neither move nor let the bed above slide over a
+// flat floor. Returns how many it holds (0 for depth 0).
+template <int D> long holdBottom(Simulation<D>& sim, double depth);
 
 // Uniform draw in [0, 1) from a 64-bit generator, the same on every platform.
 inline double uniform01(std::mt19937_64& rng)

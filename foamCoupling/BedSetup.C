@@ -140,6 +140,7 @@ template <int D> dem::BedSummary installCaseCrust(dem::Simulation<D>& sim, const
     const double g = -engineSettings<D>(s).gravity[dem::verticalAxis];
     const double bondRadius =
         dem::installCrust(sim, s.crust, s.particles, sand.surfaceHeight, s.crustSeed, g);
+    dem::holdBottom(sim, s.bed.fixedBottom * d);
     dem::BedSummary crusted = dem::summarise(sim, d, s.wind.zeroPlaneDepth);
     crusted.bondRadius = crusted.bonds > 0 ? bondRadius : 0.0;
     return crusted;
@@ -173,6 +174,7 @@ void writeBedSummary(const std::string& path, const dem::BedSummary& summary, co
        << "  \"crustDepth\": " << jsonNumber(s.crust.thickness * d) << ",\n"
        << "  \"crustStrength\": " << jsonNumber(s.crust.strength) << ",\n"
        << "  \"crustGrains\": " << summary.crustGrains << ",\n"
+       << "  \"fixedGrains\": " << summary.fixedGrains << ",\n"
        << "  \"bonds\": " << summary.bonds << ",\n"
        << "  \"bondRadius\": " << jsonNumber(summary.bondRadius) << ",\n"
        << "  \"bondRadiusRatio\": " << jsonNumber(summary.bondRadius / (0.5 * d)) << "\n"

@@ -43,8 +43,8 @@ void saveSandBed(const std::string& path, dem::Simulation<D>& sim, const CaseSet
 template <int D> dem::Simulation<D> loadSandBed(const std::string& path, const CaseSettings& s);
 
 // Sums up the sand bed (surface, zero plane from wind/zeroPlaneDepth, porosity, ...), then
-// installs the case's crust on it (dem::installCrust with that surface height and crust/seed) and
-// returns the figures of the crusted bed.
+// installs the case's crust on it (dem::installCrust with that surface height and crust/seed),
+// holds its base (dem::holdBottom, bed/fixedBottom) and returns the figures of the crusted bed.
 template <int D> dem::BedSummary installCaseCrust(dem::Simulation<D>& sim, const CaseSettings& s);
 
 // Writes constant/bedSummary.json (DESIGN §9): the summary's figures plus the case's dimension,

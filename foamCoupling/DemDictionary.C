@@ -33,19 +33,10 @@ const Keys particlesKeys{"diameter", "diameterSpread", "density"};
 const Keys contactKeys{"model"};
 const Keys crustKeys{"thickness",      "strength", "bondGap",  "bondToSand",
                      "freeGrainsOnly", "seed",     "bondModel"};
-const Keys bedKeys{"grains",
-                   "length",
-                   "height",
-                   "width",
-                   "cutHeight",
-                   "cycles",
-                   "calmSpeed",
-                   "settleStiffnessScale",
-                   "timeStepFactor",
-                   "maxSettleTime",
-                   "checkTime",
-                   "quench",
-                   "seed"};
+const Keys bedKeys{"grains",         "length",        "height",    "width",
+                   "cutHeight",      "cycles",        "calmSpeed", "settleStiffnessScale",
+                   "timeStepFactor", "maxSettleTime", "checkTime", "quench",
+                   "seed",           "fixedBottom"};
 const Keys fluidKeys{"density", "kinematicViscosity"};
 const Keys windKeys{"uStar",      "kappa",   "roughness",        "zeroPlaneDepth", "dragModel",
                     "turbulence", "profile", "exposureInterval", "liftModel"};
@@ -613,6 +604,10 @@ dem::BedParameters readBedParameters(const Foam::dictionary& bed)
     b.checkTime = s.number("checkTime");
     b.quench = s.flag("quench");
     b.seed = static_cast<std::uint64_t>(s.integer("seed", 0, maxSeed));
+    if (bed.found("fixedBottom")) // optional: a held base (docs/bed.md, "A fixed bottom")
+    {
+        b.fixedBottom = s.number("fixedBottom");
+    }
     s.check([&] { b.validate(s.path()); });
     return b;
 }

@@ -93,6 +93,10 @@ dem::Simulation<D> loadBed(const entrain::CaseSettings& s, const RunOptions& o,
                    << " G: " << bed.crustGrains << " grains, " << bed.bonds
                    << " bonds, r_b = " << format(bed.bondRadius).c_str() << " m";
     }
+    if (bed.fixedGrains > 0)
+    {
+        Foam::Info << "; " << bed.fixedGrains << " grains held in place (bed/fixedBottom)";
+    }
     Foam::Info << Foam::endl;
     return sim;
 }

@@ -210,6 +210,81 @@ TEST(Bed, BondToSandAlsoGluesTheCrustBaseToTheSandBelowIt)
     EXPECT_EQ(crustSand, touching);
 }
 
+TEST(Bed, AFixedBottomHoldsTheBaseAndTheBedCannotSlideAsAWhole)
+{
+    // A small bed (300 grains, 20 d, stiffness scale 1e-3) pushed along x by a body force of
+    // 0.5 of each grain's weight, above the Coulomb friction of the flat floor (0.3): on the
+    // floor the whole bed moves off; with bed/fixedBottom 1 d the grains whose bottom lies within
+    // 1 d of the floor are held (exactly those) and the bed above them stays put.
+    BedParameters b;
+    b.length = 20;
+    b.grains = 300;
+    b.cutHeight = 6;
+    static const Simulation<2> bed =
+        BedBuilder<2>(GrainParameters{}, b, ContactParameters{}, 1e-3).create();
+    auto meanSpeed = [&](double depth, long& held)
+    {
+        Simulation<2> sim = bed;
+        held = holdBottom(sim, depth * diameter);
+        const auto& p = sim.particles();
+        long expected = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            const bool base =
+                depth > 0 && p.position[i][verticalAxis] - p.radius[i] <= depth * diameter;
+            expected += base;
+            EXPECT_EQ(p.inverseMass[i] == 0.0, base) << "grain " << i;
+        }
+        EXPECT_EQ(held, expected);
+        EXPECT_EQ(summarise(sim, diameter, 0.5).fixedGrains, held);
+        const std::vector<Vec<2>> start = p.position;
+        sim.addForceHook(
+            [](Simulation<2>& s)
+            {
+                auto& q = s.particles();
+                for (std::size_t i = 0; i < q.size(); ++i)
+                {
+                    q.force[i][0] += 0.5 * q.mass[i] * 9.81;
+                }
+            });
+        sim.setTimeStep(0.2 * sim.criticalTimeStep());
+        sim.run(static_cast<long>(0.05 / sim.timeStep()));
+        // [m/s] the mean velocity along x at the end of the lower half of the bed (centres below
+        // 3 d; at the surface a grain may roll out of its pocket)
+        double speed = 0.0;
+        long lower = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            if (p.inverseMass[i] == 0.0)
+            {
+                EXPECT_EQ(p.position[i][0], start[i][0]) << "held grain " << i << " moved";
+            }
+            if (p.position[i][verticalAxis] < 3 * diameter)
+            {
+                speed += p.velocity[i][0];
+                ++lower;
+            }
+        }
+        return speed / lower;
+    };
+    long none = 0, held = 0;
+    const double free = meanSpeed(0.0, none), fixed = meanSpeed(1.0, held);
+    std::cout << "the lower half's mean velocity along x after 0.05 s: " << free << " m/s on the floor, "
+              << fixed << " m/s on a held base of " << held << " grains\n";
+    EXPECT_EQ(none, 0);
+    EXPECT_GT(held, 15); // about one layer of a 20 d bed
+    // on the floor at least what sliding gives, (0.5 - 0.3) g t
+    EXPECT_GT(free, 0.2 * 9.81 * 0.05);
+    EXPECT_LT(std::abs(fixed), 0.01 * free);
+    EXPECT_THROW(
+        {
+            BedParameters deep = b;
+            deep.fixedBottom = 6;
+            deep.validate();
+        },
+        InputError);
+}
+
 TEST(BedFile, RoundTripsBitIdenticallyWithItsHistory)
 {
     auto sim = narrowBed();
