@@ -70,6 +70,13 @@ def set_entry(path, key, value):
                               % (path, key, text, _fatal_message(run.stderr)))
 
 
+def remove_entry(path, key):
+    """Removes `key` (a sub-dictionary or a value) from the dictionary; as set_entry, on copies."""
+    run = _foam_dictionary(path, "-entry", key, "-remove")
+    if run.returncode != 0:
+        raise DictionaryError("%s: cannot remove %s: %s" % (path, key, _fatal_message(run.stderr)))
+
+
 def set_entries(path, values):
     """Sets several keys, each where the dictionary has it (see `locate`)."""
     entries = read(path)

@@ -80,8 +80,12 @@ def done(folder, events):
 
 def run(case, wind, seed, u, folder, events, runner):
     trial = cases.make_trial(case, folder.parent, u, seed)
-    if wind == "mean":
-        dictionary.set_entry(trial / "constant" / "demProperties", "wind/turbulence", "none")
+    if wind == "mean":  # no gusts: the model and its coefficients out (none takes no others)
+        dict_path = trial / "constant" / "demProperties"
+        model = dictionary.read(dict_path)["wind"]["turbulence"]
+        dictionary.set_entry(dict_path, "wind/turbulence", "none")
+        if dictionary.lookup(dictionary.read(dict_path), "wind/%sCoeffs" % model) is not None:
+            dictionary.remove_entry(dict_path, "wind/%sCoeffs" % model)
     try:
         cases.launch(trial, u, runner, events)
     except RuntimeError as e:
