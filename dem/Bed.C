@@ -56,6 +56,16 @@ void CrustParameters::validate(const std::string& prefix) const
     requireInRange(prefix + "/thickness", thickness, 0.0, HUGE_VAL);
     requireInRange(prefix + "/strength", strength, 0.0, HUGE_VAL);
     requireInRange(prefix + "/bondGap", bondGap, 0.0, 1.0);
+    requireInRange(prefix + "/plateLength", plateLength, 0.0, HUGE_VAL);
+    if (plateLength > 0.0 && !(crackWidth >= 1.0 && crackWidth < plateLength))
+    {
+        std::ostringstream msg;
+        msg << "must lie in [1, " << prefix << "/plateLength = " << plateLength
+            << ") [d]: an open crack at least a grain wide, narrower than a plate, got "
+            << crackWidth;
+        throw InputError(prefix + "/crackWidth", msg.str());
+    }
+    requireInRange(prefix + "/baseStrength", baseStrength, 0.0, HUGE_VAL);
     bond.validate(prefix + "/" + bond.name() + "Coeffs");
 }
 
@@ -436,7 +446,7 @@ template <int D> long holdBottom(Simulation<D>& sim, double depth)
 
 template <int D>
 double installCrust(Simulation<D>& sim, const CrustParameters& crust, const GrainParameters& g,
-                    double surfaceHeight, std::uint64_t seed, double gravity)
+                    double surfaceHeight, std::uint64_t seed, double gravity, long* crackGrains)
 {
     crust.validate();
     sim.setBondModel(crust.bond);
@@ -445,11 +455,50 @@ double installCrust(Simulation<D>& sim, const CrustParameters& crust, const Grai
     const double weight = Particles<D>::sphereMass(0.5 * d, g.density) * gravity; // G [N]
     const double bondRadius =
         bondRadiusFromStrength(crust.strength, weight, crust.bond.meanNormalStrength());
+    const double baseRadius =
+        crust.baseStrength > 0.0
+            ? bondRadiusFromStrength(crust.baseStrength, weight, crust.bond.meanNormalStrength())
+            : bondRadius;
+    if (crackGrains != nullptr)
+    {
+        *crackGrains = 0;
+    }
     if (crust.thickness <= 0.0 || crust.strength <= 0.0)
     {
         return 0.0; // a pure sand bed
     }
     const double base = surfaceHeight - crust.thickness * d;
+    const bool plates = crust.plateLength > 0.0;
+    const double length = sim.box().length[0] / d; // [d]
+    if (plates && crust.plateLength > length)
+    {
+        std::ostringstream msg;
+        msg << "must be at most the bed's length (" << length << " d), got " << crust.plateLength;
+        throw InputError("crust/plateLength", msg.str());
+    }
+    // The cracks: the crust grains whose centre lies within half a crack of a cut (the seam at
+    // x = 0 and x = length included) leave the bed.
+    auto inCrack = [&](double x) // [d]
+    {
+        const double cut = crust.plateLength * std::round(x / crust.plateLength);
+        return std::abs(x - cut) < 0.5 * crust.crackWidth ||
+               std::abs(x - length) < 0.5 * crust.crackWidth;
+    };
+    if (plates)
+    {
+        std::vector<bool> remove(p.size(), false);
+        long removed = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            remove[i] = p.position[i][verticalAxis] > base && inCrack(p.position[i][0] / d);
+            removed += remove[i];
+        }
+        sim.removeGrains(remove);
+        if (crackGrains != nullptr)
+        {
+            *crackGrains = removed;
+        }
+    }
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         p.group[i] = p.position[i][verticalAxis] > base ? Group::crust : Group::sand;
@@ -469,13 +518,19 @@ double installCrust(Simulation<D>& sim, const CrustParameters& crust, const Grai
             {
                 continue;
             }
+            if (plates && crustEnds == 2 &&
+                crust.plateOf(p.position[i][0] / d) != crust.plateOf(p.position[j][0] / d))
+            {
+                continue; // two plates (across the periodic seam, or a crack narrower than
+                          // the bond gap would allow)
+            }
             const Vec<D> dx = p.position[i] - p.position[j] - list.shift[list.image[k]];
             const double gap = dx.norm() - p.radius[i] - p.radius[j];
             if (gap < crust.bondGap * d)
             {
                 const double sigma = normalMin + uniform01(rng) * (normalMax - normalMin);
                 const double tau = shearMin + uniform01(rng) * (shearMax - shearMin);
-                sim.addBond(i, j, bondRadius, sigma, tau);
+                sim.addBond(i, j, crustEnds == 2 ? bondRadius : baseRadius, sigma, tau);
             }
         }
     }
@@ -487,9 +542,9 @@ template class BedBuilder<3>;
 template BedSummary summarise(const Simulation<2>&, double, double);
 template BedSummary summarise(const Simulation<3>&, double, double);
 template double installCrust(Simulation<2>&, const CrustParameters&, const GrainParameters&, double,
-                             std::uint64_t, double);
+                             std::uint64_t, double, long*);
 template double installCrust(Simulation<3>&, const CrustParameters&, const GrainParameters&, double,
-                             std::uint64_t, double);
+                             std::uint64_t, double, long*);
 template long holdBottom(Simulation<2>&, double);
 template long holdBottom(Simulation<3>&, double);
 

@@ -21,6 +21,7 @@
 
 #include "Simulation.H"
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <random>
@@ -73,8 +74,19 @@ struct CrustParameters
     // Entrainment of a crust grain needs all its bonds broken (EntrainmentMonitor); without it a
     // grain counts as soon as its bottom rises above the surface, bonded or not.
     bool freeGrainsOnly = false;
+    // Finite plates: the crust is cut by open cracks at x = k plateLength [d] (k = 0, 1, ...; the
+    // periodic seam is one), crackWidth [d] wide, with its grains removed down to the crust's
+    // base, so that each plate's edges face the wind. plateLength 0: one endless sheet (the
+    // paper's). A bed length that is not a multiple of plateLength leaves a shorter last plate.
+    double plateLength = 0.0;
+    double crackWidth = 1.0;
+    // [G] the strength of the crust-sand bonds of bondToSand (their radius from it as the crust's
+    // from strength); 0: the crust's own strength.
+    double baseStrength = 0.0;
     BondModel bond; // crust/bondModel and its coefficients
     void validate(const std::string& prefix = "crust") const;
+    // The plate of a crust grain at x [d from the box's origin], given plateLength > 0.
+    long plateOf(double x) const { return static_cast<long>(std::floor(x / plateLength)); }
 };
 
 // Figures of a settled bed (DESIGN §9, constant/bedSummary.json).
@@ -89,6 +101,8 @@ struct BedSummary
     long crustGrains = 0;
     long bonds = 0;
     long fixedGrains = 0;      // held in place (bed/fixedBottom)
+    long plates = 0;           // crust plates (crust/plateLength; 1: an endless sheet)
+    long crackGrains = 0;      // grains removed from the cracks between them
     double bondRadius = 0.0;   // [m]
     double maxSpeed = 0.0;     // [m/s]
     double creationTime = 0.0; // [s] wall time
@@ -146,12 +160,14 @@ template <int D>
 BedSummary summarise(const Simulation<D>& sim, double nominalDiameter, double zeroPlaneDepth);
 
 // Marks the grains whose centres lie in the top CT d of the bed as crust and glues every pair of
-// crust grains (with bondToSand, also every crust-sand pair) closer than bondGap d with a bond
-// of radius r_b (from CS), strengths drawn
-// uniformly per bond from the ranges, seeded. Returns r_b.
+// crust grains (with bondToSand, also every crust-sand pair, of radius from baseStrength) closer
+// than bondGap d with a bond of radius r_b (from CS), strengths drawn uniformly per bond from the
+// ranges, seeded. With plateLength, first removes the crust grains of the cracks (CrustParameters)
+// and bonds no pair of two plates. Returns r_b; crackGrains (if given) gets the grains removed.
 template <int D>
 double installCrust(Simulation<D>& sim, const CrustParameters& crust, const GrainParameters& g,
-                    double surfaceHeight, std::uint64_t seed, double gravity = 9.81);
+                    double surfaceHeight, std::uint64_t seed, double gravity = 9.81,
+                    long* crackGrains = nullptr);
 
 // Holds in place (Simulation::fixGrain) every grain whose bottom (y - r) lies at most `depth` [m]
 // above the floor: a rough base of grains that neither move nor let the bed above slide over a

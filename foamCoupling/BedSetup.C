@@ -138,11 +138,18 @@ template <int D> dem::BedSummary installCaseCrust(dem::Simulation<D>& sim, const
     const double d = s.particles.diameter;
     const dem::BedSummary sand = dem::summarise(sim, d, s.wind.zeroPlaneDepth);
     const double g = -engineSettings<D>(s).gravity[dem::verticalAxis];
-    const double bondRadius =
-        dem::installCrust(sim, s.crust, s.particles, sand.surfaceHeight, s.crustSeed, g);
+    long crackGrains = 0;
+    const double bondRadius = dem::installCrust(sim, s.crust, s.particles, sand.surfaceHeight,
+                                                s.crustSeed, g, &crackGrains);
     dem::holdBottom(sim, s.bed.fixedBottom * d);
     dem::BedSummary crusted = dem::summarise(sim, d, s.wind.zeroPlaneDepth);
     crusted.bondRadius = crusted.bonds > 0 ? bondRadius : 0.0;
+    crusted.crackGrains = crackGrains;
+    crusted.plates =
+        crusted.bonds == 0 ? 0
+        : s.crust.plateLength > 0.0
+            ? static_cast<long>(std::ceil(sim.box().length[0] / d / s.crust.plateLength - 1e-9))
+            : 1;
     return crusted;
 }
 
@@ -175,6 +182,8 @@ void writeBedSummary(const std::string& path, const dem::BedSummary& summary, co
        << "  \"crustStrength\": " << jsonNumber(s.crust.strength) << ",\n"
        << "  \"crustGrains\": " << summary.crustGrains << ",\n"
        << "  \"fixedGrains\": " << summary.fixedGrains << ",\n"
+       << "  \"plates\": " << summary.plates << ",\n"
+       << "  \"crackGrains\": " << summary.crackGrains << ",\n"
        << "  \"bonds\": " << summary.bonds << ",\n"
        << "  \"bondRadius\": " << jsonNumber(summary.bondRadius) << ",\n"
        << "  \"bondRadiusRatio\": " << jsonNumber(summary.bondRadius / (0.5 * d)) << "\n"

@@ -31,8 +31,8 @@ using Keys = std::vector<std::string>;
 const Keys particlesKeys{"diameter", "diameterSpread", "density"};
 // The keys of the models' own dictionaries are theirs (dem/models/): these are the rest.
 const Keys contactKeys{"model"};
-const Keys crustKeys{"thickness",      "strength", "bondGap",  "bondToSand",
-                     "freeGrainsOnly", "seed",     "bondModel"};
+const Keys crustKeys{"thickness", "strength",  "bondGap",     "bondToSand", "freeGrainsOnly",
+                     "seed",      "bondModel", "plateLength", "crackWidth", "baseStrength"};
 const Keys bedKeys{"grains",         "length",        "height",    "width",
                    "cutHeight",      "cycles",        "calmSpeed", "settleStiffnessScale",
                    "timeStepFactor", "maxSettleTime", "checkTime", "quench",
@@ -576,6 +576,16 @@ dem::CrustParameters readCrustParameters(const Foam::dictionary& crust, std::uin
     // optional, off by default: the dictionaries written before it keep their meaning
     c.bondToSand = crust.found("bondToSand") && s.flag("bondToSand");
     c.freeGrainsOnly = crust.found("freeGrainsOnly") && s.flag("freeGrainsOnly");
+    // optional: finite plates and the base's own strength (docs/results.md, issue 21)
+    for (const auto& [key, value] : {std::pair<const char*, double*>{"plateLength", &c.plateLength},
+                                     {"crackWidth", &c.crackWidth},
+                                     {"baseStrength", &c.baseStrength}})
+    {
+        if (crust.found(key))
+        {
+            *value = s.number(key);
+        }
+    }
     seed = static_cast<std::uint64_t>(s.integer("seed", 0, maxSeed));
     s.check(
         [&]
@@ -583,6 +593,12 @@ dem::CrustParameters readCrustParameters(const Foam::dictionary& crust, std::uin
             dem::requireInRange(s.qualified("thickness"), c.thickness, 0.0, HUGE_VAL);
             dem::requireInRange(s.qualified("strength"), c.strength, 0.0, HUGE_VAL);
             dem::requireInRange(s.qualified("bondGap"), c.bondGap, 0.0, 1.0);
+            dem::CrustParameters
+                plates; // (the plate keys only: the bond's are checked as installed)
+            plates.plateLength = c.plateLength;
+            plates.crackWidth = c.crackWidth;
+            plates.baseStrength = c.baseStrength;
+            plates.validate(s.path());
         });
     return c;
 }
@@ -782,6 +798,13 @@ CaseSettings readCaseSettings(const Foam::dictionary& demProperties)
                     << "than the bed (bed height bed/cutHeight = " << c.bed.cutHeight << " D), got "
                     << c.crust.thickness;
                 throw dem::InputError("crust/thickness", msg.str());
+            }
+            if (c.crust.plateLength > c.bed.length)
+            {
+                std::ostringstream msg;
+                msg << "must be at most the bed's length bed/length = " << c.bed.length
+                    << " d (one plate is the whole bed), got " << c.crust.plateLength;
+                throw dem::InputError("crust/plateLength", msg.str());
             }
             // installCrust bonds the pairs of the neighbour list closer than bondGap d; a skin
             // narrower than that gap would silently miss some of them.

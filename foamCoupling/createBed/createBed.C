@@ -117,6 +117,12 @@ void makeBed(const std::string& constant, const entrain::CaseSettings& s, bool r
              << " G: " << summary.crustGrains << " crust grains, " << summary.bonds
              << " bonds, bond radius r_b = " << format(summary.bondRadius).c_str()
              << " m = " << format(summary.bondRadius / r, 3).c_str() << " r" << endl;
+        if (s.crust.plateLength > 0.0)
+        {
+            Info << "    in " << summary.plates << " plates of " << s.crust.plateLength
+                 << " d, open cracks " << s.crust.crackWidth << " d wide (" << summary.crackGrains
+                 << " grains removed from them)" << endl;
+        }
     }
     else
     {

@@ -269,8 +269,8 @@ TEST(Bed, AFixedBottomHoldsTheBaseAndTheBedCannotSlideAsAWhole)
     };
     long none = 0, held = 0;
     const double free = meanSpeed(0.0, none), fixed = meanSpeed(1.0, held);
-    std::cout << "the lower half's mean velocity along x after 0.05 s: " << free << " m/s on the floor, "
-              << fixed << " m/s on a held base of " << held << " grains\n";
+    std::cout << "the lower half's mean velocity along x after 0.05 s: " << free
+              << " m/s on the floor, " << fixed << " m/s on a held base of " << held << " grains\n";
     EXPECT_EQ(none, 0);
     EXPECT_GT(held, 15); // about one layer of a 20 d bed
     // on the floor at least what sliding gives, (0.5 - 0.3) g t
@@ -283,6 +283,80 @@ TEST(Bed, AFixedBottomHoldsTheBaseAndTheBedCannotSlideAsAWhole)
             deep.validate();
         },
         InputError);
+}
+
+TEST(Bed, CrustPlatesAreCutByOpenCracksAndNoBondCrossesOne)
+{
+    // The 40 d bed, a crust CT 3 D, CS 100 G in plates of 10 d with cracks 1.5 d wide: no crust
+    // grain has its centre within 0.75 d of a cut (x = 0, 10, 20, 30 d), no bond joins two
+    // plates, every plate has bonds, and only crust grains were removed. With bondToSand and
+    // baseStrength 300 G the crust-sand bonds have the radius of 300 G, sqrt(3) times the crust's.
+    auto sim = narrowBed();
+    const long before = static_cast<long>(sim.particles().size());
+    const BedSummary sand = summarise(sim, diameter, 0.5);
+    CrustParameters crust;
+    crust.thickness = 3;
+    crust.strength = 100;
+    crust.plateLength = 10;
+    crust.crackWidth = 1.5;
+    crust.bondToSand = true;
+    crust.baseStrength = 300;
+    long removed = -1;
+    const double rb =
+        installCrust(sim, crust, GrainParameters{}, sand.surfaceHeight, 7, 9.81, &removed);
+    const auto& p = sim.particles();
+    EXPECT_EQ(static_cast<long>(p.size()), before - removed);
+    EXPECT_GT(removed, 4 * 2); // about 1.5 x 3 grains per crack, four cracks
+    const double base = sand.surfaceHeight - 3 * diameter;
+    long belowBase = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const double x = p.position[i][0] / diameter;
+        const double toCut = std::abs(x - 10 * std::round(x / 10));
+        if (p.group[i] == Group::crust)
+        {
+            EXPECT_GE(toCut, 0.75) << "a crust grain in a crack at x = " << x << " d";
+        }
+        belowBase += p.position[i][verticalAxis] <= base;
+    }
+    long sandBelow = 0;
+    for (std::size_t i = 0; i < narrowBed().particles().size(); ++i)
+    {
+        sandBelow += narrowBed().particles().position[i][verticalAxis] <= base;
+    }
+    EXPECT_EQ(belowBase, sandBelow); // the sand below the crust untouched
+    std::vector<long> bondsOfPlate(4, 0);
+    long toSand = 0;
+    for (const auto& b : sim.bonds())
+    {
+        const bool sandEnd = p.group[b.i] == Group::sand || p.group[b.j] == Group::sand;
+        if (sandEnd)
+        {
+            ++toSand;
+            EXPECT_NEAR(b.radius / rb, std::sqrt(3.0), 1e-12);
+            continue;
+        }
+        EXPECT_EQ(b.radius, rb);
+        const long a = crust.plateOf(p.position[b.i][0] / diameter);
+        const long c = crust.plateOf(p.position[b.j][0] / diameter);
+        EXPECT_EQ(a, c) << "a bond across a crack";
+        ++bondsOfPlate[std::clamp(a, 0L, 3L)];
+    }
+    EXPECT_GT(toSand, 0);
+    for (long n : bondsOfPlate)
+    {
+        EXPECT_GT(n, 10);
+    }
+    // a crack narrower than a grain, or as wide as a plate, and a plate longer than the bed
+    CrustParameters bad = crust;
+    bad.crackWidth = 0.5;
+    EXPECT_THROW(bad.validate(), InputError);
+    bad.crackWidth = 10;
+    EXPECT_THROW(bad.validate(), InputError);
+    auto other = narrowBed();
+    bad = crust;
+    bad.plateLength = 50;
+    EXPECT_THROW(installCrust(other, bad, GrainParameters{}, sand.surfaceHeight, 7), InputError);
 }
 
 TEST(BedFile, RoundTripsBitIdenticallyWithItsHistory)
