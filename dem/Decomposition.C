@@ -374,7 +374,8 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlon
     releaseBondsAndSprings(sim);
     if (rank_ != 0)
     {
-        sim.setBondsBroken(0); // the count is summed over the ranks
+        sim.setBondsBroken(0);    // the count is summed over the ranks
+        sim.bondBreaks().clear(); // (and the record of the breaks gathered from them)
     }
     sim.setExchange(this);
 }

@@ -194,6 +194,13 @@ void Simulation<D>::bondForces(const Law& law, double historyDt)
         if (!law.advance(b, ri, rj, nrm, vn, vt, relativeSpin, historyDt))
         {
             ++bondsBroken_;
+            BondBreak<D> e;
+            e.time = time_;
+            e.i = p.id[i];
+            e.j = p.id[j];
+            e.failure = b.failure;
+            e.position = p.position[j] + 0.5 * d;
+            breaks_.push_back(e);
             if (anyAsleep) // the grains of a broken bond wake up
             {
                 wakeGrain(i);

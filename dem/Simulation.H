@@ -74,6 +74,16 @@ template <int D> struct ContactRecord
 // implements it). A serial run has none. The engine calls these a few times per step, never inside
 // a loop over grains, so the serial path keeps its speed.
 template <int D> class Simulation;
+
+// A bond that broke: when, its grains (ids), how (BondFailure) and where (the midpoint of its
+// grains' centres, in the box).
+template <int D> struct BondBreak
+{
+    double time = 0.0;
+    std::int64_t i = -1, j = -1;
+    BondFailure failure = BondFailure::none;
+    Vec<D> position = Vec<D>::Zero();
+};
 template <int D> class GhostExchange
 {
 public:
@@ -155,6 +165,9 @@ public:
     std::vector<Bond<D>>& bonds() { return bonds_; }
     std::size_t intactBonds() const;
     std::size_t bondsBroken() const { return bondsBroken_; }
+    // This rank's bonds broken in the run, in the order they broke (a restart sets them back).
+    const std::vector<BondBreak<D>>& bondBreaks() const { return breaks_; }
+    std::vector<BondBreak<D>>& bondBreaks() { return breaks_; }
     // Bond normal stiffness per area [Pa/m] of a bond between grains of radii ri and rj.
     double bondNormalStiffness(double ri, double rj) const;
 
@@ -304,6 +317,7 @@ private:
     BondModel bondModel_;
     std::vector<Bond<D>> bonds_;
     std::size_t bondsBroken_ = 0;
+    std::vector<BondBreak<D>> breaks_;
 
     double skin_ = 0.0;
     double dt_ = 0.0;

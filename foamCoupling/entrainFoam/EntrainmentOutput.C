@@ -13,6 +13,22 @@
 namespace entrain
 {
 
+namespace
+{
+// The comma-separated cells of one line of a table.
+std::vector<std::string> csvCells(const std::string& line)
+{
+    std::istringstream row(line);
+    std::string cell;
+    std::vector<std::string> cells;
+    while (std::getline(row, cell, ','))
+    {
+        cells.push_back(cell);
+    }
+    return cells;
+}
+} // namespace
+
 template <int D>
 void writeTakeoffCsv(const std::string& path, const std::vector<dem::TakeoffEvent<D>>& events)
 {
@@ -29,6 +45,63 @@ void writeTakeoffCsv(const std::string& path, const std::vector<dem::TakeoffEven
     replaceFile(path, s.str());
 }
 
+template <int D>
+void writeBondBreaksCsv(const std::string& path, const std::vector<dem::BondBreak<D>>& breaks,
+                        double surfaceHeight, double diameter, double plateLength)
+{
+    std::ostringstream s;
+    s << "time,i,j,mode,x,y,z,depth,crackDistance\n" << std::setprecision(10);
+    for (const auto& e : breaks)
+    {
+        const double x = e.position[0] / diameter, y = e.position[1];
+        s << e.time << ',' << e.i << ',' << e.j << ',' << dem::failureName(e.failure) << ','
+          << e.position[0] << ',' << y << ',' << (D == 3 ? e.position[D - 1] : 0.0) << ','
+          << (surfaceHeight - y) / diameter << ',';
+        if (plateLength > 0.0)
+        {
+            s << std::abs(x - plateLength * std::round(x / plateLength));
+        }
+        s << '\n';
+    }
+    replaceFile(path, s.str());
+}
+
+template <int D> std::vector<dem::BondBreak<D>> readBondBreaksCsv(const std::string& path)
+{
+    std::ifstream in(path);
+    std::string line;
+    if (!in || !std::getline(in, line) || line.rfind("time,i,j,mode", 0) != 0)
+    {
+        throw std::runtime_error(path + ": missing or not a table of broken bonds");
+    }
+    std::vector<dem::BondBreak<D>> breaks;
+    while (std::getline(in, line))
+    {
+        const std::vector<std::string> cells = csvCells(line);
+        if (cells.size() < 7)
+        {
+            throw std::runtime_error(path + ": malformed row '" + line + "'");
+        }
+        dem::BondBreak<D> e;
+        e.time = std::stod(cells[0]);
+        e.i = std::stoll(cells[1]);
+        e.j = std::stoll(cells[2]);
+        for (int m = 0; m <= 4; ++m)
+        {
+            if (cells[3] == dem::failureName(static_cast<dem::BondFailure>(m)))
+            {
+                e.failure = static_cast<dem::BondFailure>(m);
+            }
+        }
+        for (int a = 0; a < D; ++a)
+        {
+            e.position[a] = std::stod(cells[4 + (a < 2 ? a : 2)]);
+        }
+        breaks.push_back(e);
+    }
+    return breaks;
+}
+
 template <int D> std::vector<dem::TakeoffEvent<D>> readTakeoffCsv(const std::string& path)
 {
     std::ifstream in(path);
@@ -40,13 +113,7 @@ template <int D> std::vector<dem::TakeoffEvent<D>> readTakeoffCsv(const std::str
     std::vector<dem::TakeoffEvent<D>> events;
     while (std::getline(in, line))
     {
-        std::istringstream row(line);
-        std::string cell;
-        std::vector<std::string> cells;
-        while (std::getline(row, cell, ','))
-        {
-            cells.push_back(cell);
-        }
+        const std::vector<std::string> cells = csvCells(line);
         if (cells.size() != 11)
         {
             throw std::runtime_error(path + ": malformed row '" + line + "'");
@@ -92,6 +159,9 @@ void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEven
       << "  \"meanSpeed\": " << jsonNumber(events.empty() ? nan : speed / n) << ",\n"
       << "  \"meanAngleDeg\": " << jsonNumber(events.empty() ? nan : angle / n) << ",\n"
       << "  \"bondsBroken\": " << f.bondsBroken << ",\n"
+      << "  \"bondsBrokenBy\": {\"tension\": " << f.bondsBrokenBy[1]
+      << ", \"bending\": " << f.bondsBrokenBy[2] << ", \"shear\": " << f.bondsBrokenBy[3]
+      << ", \"twist\": " << f.bondsBrokenBy[4] << "},\n"
       << "  \"simulatedTime\": " << jsonNumber(f.simulatedTime) << ",\n"
       << "  \"wallTime\": " << jsonNumber(f.wallTime) << ",\n"
       << "  \"cpuTime\": " << jsonNumber(f.cpuTime) << ",\n"
@@ -157,6 +227,12 @@ void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEven
 
 template void writeTakeoffCsv(const std::string&, const std::vector<dem::TakeoffEvent<2>>&);
 template void writeTakeoffCsv(const std::string&, const std::vector<dem::TakeoffEvent<3>>&);
+template void writeBondBreaksCsv(const std::string&, const std::vector<dem::BondBreak<2>>&, double,
+                                 double, double);
+template void writeBondBreaksCsv(const std::string&, const std::vector<dem::BondBreak<3>>&, double,
+                                 double, double);
+template std::vector<dem::BondBreak<2>> readBondBreaksCsv(const std::string&);
+template std::vector<dem::BondBreak<3>> readBondBreaksCsv(const std::string&);
 template std::vector<dem::TakeoffEvent<2>> readTakeoffCsv(const std::string&);
 template std::vector<dem::TakeoffEvent<3>> readTakeoffCsv(const std::string&);
 template void writeRunSummary(const std::string&, const std::vector<dem::TakeoffEvent<2>>&,

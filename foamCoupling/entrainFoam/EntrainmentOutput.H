@@ -4,6 +4,7 @@
 
 #include "Entrainment.H"
 
+#include <array>
 #include <string>
 
 namespace entrain
@@ -17,6 +18,7 @@ struct RunFigures
     double cpuTime = 0.0;       // [s] this process's CPU time over the same span (the rank's
                                 // largest): what the machine's load does not change
     std::size_t bondsBroken = 0;
+    std::array<std::size_t, 5> bondsBrokenBy{}; // by dem::BondFailure (none, tension, ...)
     long grains = 0;
     long crustGrains = 0;
     long bonds = 0;
@@ -63,6 +65,16 @@ void writeTakeoffCsv(const std::string& path, const std::vector<dem::TakeoffEven
 // Reads back a file written by writeTakeoffCsv (a restart's events so far); throws
 // std::runtime_error for a malformed file.
 template <int D> std::vector<dem::TakeoffEvent<D>> readTakeoffCsv(const std::string& path);
+
+// postProcessing/bonds/broken.csv: one row per broken bond, in the order they broke:
+// time,i,j,mode,x,y,z,depth,crackDistance with depth the midpoint's depth below the surface [d]
+// and crackDistance its distance along x to the nearest crack of crust/plateLength [d] (empty
+// for an endless crust).
+template <int D>
+void writeBondBreaksCsv(const std::string& path, const std::vector<dem::BondBreak<D>>& breaks,
+                        double surfaceHeight, double diameter, double plateLength);
+// Reads back a file written by writeBondBreaksCsv (a restart's breaks so far).
+template <int D> std::vector<dem::BondBreak<D>> readBondBreaksCsv(const std::string& path);
 
 template <int D>
 void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEvent<D>>& events,

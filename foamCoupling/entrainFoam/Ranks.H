@@ -176,6 +176,52 @@ public:
         return all;
     }
 
+    // Every rank's broken bonds on the master, in the order they broke (by time, then ids).
+    std::vector<dem::BondBreak<D>> allBondBreaks(const std::vector<dem::BondBreak<D>>& local) const
+    {
+        std::vector<dem::BondBreak<D>> all;
+#ifdef ENTRAIN_WITH_MPI
+        if (parts_)
+        {
+            std::vector<double> out;
+            for (const auto& e : local)
+            {
+                out.insert(out.end(), {e.time, static_cast<double>(e.i), static_cast<double>(e.j),
+                                       static_cast<double>(e.failure)});
+                for (int a = 0; a < D; ++a)
+                {
+                    out.push_back(e.position[a]);
+                }
+            }
+            const std::vector<double> in = parts_->gather(out);
+            for (std::size_t k = 0; k + 4 + D <= in.size();)
+            {
+                dem::BondBreak<D> e;
+                e.time = in[k++];
+                e.i = static_cast<std::int64_t>(in[k++]);
+                e.j = static_cast<std::int64_t>(in[k++]);
+                e.failure = static_cast<dem::BondFailure>(static_cast<int>(in[k++]));
+                for (int a = 0; a < D; ++a)
+                {
+                    e.position[a] = in[k++];
+                }
+                all.push_back(e);
+            }
+        }
+        else
+#endif
+        {
+            all = local;
+        }
+        std::stable_sort(all.begin(), all.end(),
+                         [](const auto& a, const auto& b)
+                         {
+                             return a.time < b.time || (a.time == b.time && a.i < b.i) ||
+                                    (a.time == b.time && a.i == b.i && a.j < b.j);
+                         });
+        return all;
+    }
+
     // The rank that owns a grain at x (0 in a serial run).
     int ownerOf(const dem::Vec<D>& x) const
     {

@@ -91,13 +91,14 @@ bool Output<D>::maybeWrite(dem::Simulation<D>& sim, Ranks<D>& ranks, const dem::
     sim.refreshNeighbours();
     const dem::Simulation<D>& whole = ranks.whole();
     const std::vector<dem::TakeoffEvent<D>> events = ranks.allEvents(monitor.events());
+    const std::vector<dem::BondBreak<D>> breaks = ranks.allBondBreaks(sim.bondBreaks());
     if (ranks.master())
     {
         dem::writeGrainsVtp(vtkFolder_ + "/particles_" + k + ".vtp", whole, owners(whole, ranks));
         dem::writeBondsVtp(vtkFolder_ + "/bonds_" + k + ".vtp", whole);
         grains_.add(sim.time() + offset_, "particles_" + k + ".vtp");
         bonds_.add(sim.time() + offset_, "bonds_" + k + ".vtp");
-        writeRestart(whole, drag, events, monitor.surfaceHeight(), zeroPlane);
+        writeRestart(whole, drag, events, monitor.surfaceHeight(), zeroPlane, breaks);
     }
     return true;
 }
@@ -205,6 +206,10 @@ double Output<D>::restore(dem::Simulation<D>& sim, dem::WindDrag<D>& drag,
     monitor = dem::EntrainmentMonitor<D>(surface, monitor.freeGrainsOnly());
     monitor.restore(sim, readTakeoffCsv<D>(restartFolder_ + "/events.csv"),
                     hasFlight ? &flight : nullptr);
+    // the bonds broken so far (a restart written before they were recorded has none)
+    std::ifstream breaks(restartFolder_ + "/bondBreaks.csv");
+    sim.bondBreaks() =
+        breaks ? readBondBreaksCsv<D>(restartFolder_ + "/bondBreaks.csv") : sim.bondBreaks();
     return zeroPlane;
 }
 
@@ -223,10 +228,12 @@ std::vector<int> Output<D>::owners(const dem::Simulation<D>& whole, const Ranks<
 template <int D>
 void Output<D>::writeRestart(const dem::Simulation<D>& whole, const dem::WindDrag<D>& drag,
                              const std::vector<dem::TakeoffEvent<D>>& events, double surface,
-                             double zeroPlane)
+                             double zeroPlane, const std::vector<dem::BondBreak<D>>& breaks)
 {
     dem::writeBed(statePath(), whole, bedFileInfo(settings_));
     writeTakeoffCsv<D>(restartFolder_ + "/events.csv", events);
+    writeBondBreaksCsv<D>(restartFolder_ + "/bondBreaks.csv", breaks, surface,
+                          settings_.particles.diameter, settings_.crust.plateLength);
     std::ostringstream os;
     const auto& exposure = whole.particles().exposure;
     os << std::setprecision(17) << "entrainFoamRestart1 " << surface << ' ' << zeroPlane << ' '

@@ -90,7 +90,7 @@ private:
 
     void writeRestart(const dem::Simulation<D>& whole, const dem::WindDrag<D>& drag,
                       const std::vector<dem::TakeoffEvent<D>>& events, double surface,
-                      double zeroPlane);
+                      double zeroPlane, const std::vector<dem::BondBreak<D>>& breaks);
 };
 
 } // namespace entrain

@@ -210,12 +210,24 @@ void finish(Run<D>& r, Clock::time_point start, double cpuStart, long firstDemSt
     r.wind.addFigures(f, r.ranks);
     f.wallTimeGusts = r.ranks.max(r.drag.gustSeconds());
     const std::vector<dem::TakeoffEvent<D>> events = r.ranks.allEvents(r.monitor.events());
+    const std::vector<dem::BondBreak<D>> breaks = r.ranks.allBondBreaks(r.sim.bondBreaks());
+    for (const auto& b : breaks)
+    {
+        ++f.bondsBrokenBy[static_cast<int>(b.failure)];
+    }
     const std::string out = r.o.caseDir + "/postProcessing/entrainment";
     if (r.ranks.master())
     {
         Foam::mkDir(out);
         entrain::writeTakeoffCsv<D>(out + "/takeoff.csv", events);
         entrain::writeRunSummary<D>(out + "/summary.json", events, f);
+        if (r.bed.bonds > 0 || !breaks.empty())
+        {
+            const std::string bonds = r.o.caseDir + "/postProcessing/bonds";
+            Foam::mkDir(bonds);
+            entrain::writeBondBreaksCsv<D>(bonds + "/broken.csv", breaks, r.bed.surfaceHeight,
+                                           r.s.particles.diameter, r.s.crust.plateLength);
+        }
     }
     const std::string load = r.ranks.loadReport(f.wallTime);
     if (!load.empty())

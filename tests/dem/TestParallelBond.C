@@ -44,6 +44,18 @@ template <int D, class Load> double loadAtBreak(Simulation<D>& sim, Load load)
     }
     EXPECT_TRUE(sim.bonds()[0].broken);
     EXPECT_EQ(sim.bondsBroken(), 1u);
+    // the break's record: its step's time, the grains' ids, the mode, the bond's midpoint
+    EXPECT_EQ(sim.bondBreaks().size(), 1u);
+    if (!sim.bondBreaks().empty())
+    {
+        const BondBreak<D>& e = sim.bondBreaks()[0];
+        EXPECT_NEAR(e.time, sim.time() - sim.timeStep(), 1e-12);
+        EXPECT_EQ(e.i, sim.particles().id[0]);
+        EXPECT_EQ(e.j, sim.particles().id[1]);
+        EXPECT_EQ(e.failure, sim.bonds()[0].failure);
+        const Vec<D> mid = 0.5 * (sim.particles().position[0] + sim.particles().position[1]);
+        EXPECT_LT((e.position - mid).norm(), 0.01 * diameter);
+    }
     return last;
 }
 } // namespace
@@ -55,6 +67,7 @@ TYPED_TEST(ParallelBondTest, BreaksInTensionAtSigmaCTimesArea)
     sim.particles().velocity[0][0] = 0.01; // [m/s] grain 0 pulled away along the bond axis
     const double f = loadAtBreak(sim, [](const Bond<D>& b) { return -b.normalForce; });
     EXPECT_NEAR(f / (strength * bond::area(bondRadius)), 1.0, 0.005);
+    EXPECT_EQ(sim.bonds()[0].failure, BondFailure::tension);
     // After the break the grains are apart: no force at all.
     sim.step();
     EXPECT_NEAR(sim.particles().force[0].norm(), 0.0, 1e-30);
@@ -67,6 +80,7 @@ TYPED_TEST(ParallelBondTest, BreaksInShearAtTauCTimesArea)
     sim.particles().velocity[0][1] = 0.01; // across the bond axis, no spin
     const double f = loadAtBreak(sim, [](const Bond<D>& b) { return b.shearForce.norm(); });
     EXPECT_NEAR(f / (strength * bond::area(bondRadius)), 1.0, 0.005);
+    EXPECT_EQ(sim.bonds()[0].failure, BondFailure::shear);
 }
 
 TYPED_TEST(ParallelBondTest, BreaksInBendingAtSigmaCIOverR)
@@ -99,6 +113,18 @@ TYPED_TEST(ParallelBondTest, BreaksInBendingAtSigmaCIOverR)
     const double expected = strength * bond::secondMoment(bondRadius) / bondRadius;
     EXPECT_NEAR(m / expected, 1.0, 0.005);
     EXPECT_LT(sim.bonds()[0].shearForce.norm(), 1e-3 * strength * bond::area(bondRadius));
+    EXPECT_EQ(sim.bonds()[0].failure, BondFailure::bending);
+}
+
+TEST(ParallelBond, BreaksInTwistAtTauCJOverR)
+{
+    // 3D: opposite spins about the bond's axis (x) twist it; it breaks when |Mt| r_b / J = tau_c.
+    auto sim = bondedPair<3>();
+    sim.particles().angularVelocity[0][0] = 10.0;
+    sim.particles().angularVelocity[1][0] = -10.0;
+    const double m = loadAtBreak(sim, [](const Bond<3>& b) { return b.moment.norm(); });
+    EXPECT_NEAR(m / (strength * bond::polarMoment(bondRadius) / bondRadius), 1.0, 0.005);
+    EXPECT_EQ(sim.bonds()[0].failure, BondFailure::twist);
 }
 
 TYPED_TEST(ParallelBondTest, AfterBreakingTheContactLawAloneActs)

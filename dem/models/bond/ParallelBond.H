@@ -50,6 +50,23 @@ struct BondParameters
 // Bond radius [m] from the crust strength: mean(sigma_c) pi r_b^2 = CS G (DESIGN §4).
 double bondRadiusFromStrength(double crustStrength, double grainWeight, double meanNormalStrength);
 
+// How a bond broke: the part of the broken criterion's stress that was the larger (tension:
+// -Fn/A against bending |M| r_b/I; shear: |Fs|/A against twist |Mt| r_b/J), and of the two
+// criteria the one exceeded by more (stress over strength).
+enum class BondFailure : std::uint8_t
+{
+    none = 0,
+    tension = 1,
+    bending = 2,
+    shear = 3,
+    twist = 4
+};
+inline const char* failureName(BondFailure f)
+{
+    static const char* names[] = {"none", "tension", "bending", "shear", "twist"};
+    return names[static_cast<int>(f)];
+}
+
 // The state of one bond: the two grains, its geometry, its strengths and the forces it carries.
 template <int D> struct Bond
 {
@@ -61,6 +78,7 @@ template <int D> struct Bond
     Vec<D> shearForce = Vec<D>::Zero();    // [N] on grain i
     Spin<D> moment = Space<D>::zeroSpin(); // [N m] bending (+ twist in 3D) on grain i
     bool broken = false;
+    BondFailure failure = BondFailure::none; // how it broke (not in the bed file)
 };
 
 namespace bond
@@ -178,6 +196,17 @@ public:
         const double tau = bond::shearStress(b.shearForce.norm(), twist, b.radius);
         if (sigma > b.normalStrength || tau > b.shearStrength)
         {
+            if (sigma / b.normalStrength >= tau / b.shearStrength)
+            {
+                const double pull = -b.normalForce / area, bend = bending * b.radius / inertia;
+                b.failure = pull >= bend ? BondFailure::tension : BondFailure::bending;
+            }
+            else
+            {
+                const double slide = b.shearForce.norm() / area;
+                const double turn = twist * b.radius / bond::polarMoment(b.radius);
+                b.failure = slide >= turn ? BondFailure::shear : BondFailure::twist;
+            }
             b.broken = true;
             b.normalForce = 0.0;
             b.shearForce.setZero();
