@@ -196,7 +196,20 @@ def run_trial(case, trials, u, runner, stop_after=1, seed=None):
         raise RuntimeError("trial u* = %g wrote no postProcessing/entrainment/summary.json (%s)"
                            % (u, trial))
     return dict(uStar=u, entrained=int(summary["entrained"]),
-                responseTime=summary["responseTime"], wall=time.time() - start, trial=trial)
+                responseTime=summary["responseTime"], wall=time.time() - start, trial=trial,
+                bondsBroken=summary.get("bondsBroken"),
+                failureMode=failure_mode(summary.get("bondsBrokenBy")))
+
+
+FAILURE_MODES = ("tension", "bending", "shear", "twist")
+
+
+def failure_mode(by_mode):
+    """The mode by which most of a run's bonds broke (summary.json's bondsBrokenBy), "" when none
+    broke or the run did not count them."""
+    if not by_mode or not any(by_mode.get(m, 0) for m in FAILURE_MODES):
+        return ""
+    return max(FAILURE_MODES, key=lambda m: (by_mode.get(m, 0), -FAILURE_MODES.index(m)))
 
 
 def run_logged(command, cwd, log_name):

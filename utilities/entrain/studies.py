@@ -301,7 +301,11 @@ class PointRunner:
                       bondRadius=bed.get("bondRadius"),
                       searchTrials=[dict(uStar=float(t["uStar"]), entrained=int(t["entrained"]),
                                          responseTime=float(t["responseTime"])
-                                         if t["responseTime"] else None) for t in trials],
+                                         if t["responseTime"] else None,
+                                         bondsBroken=int(t["bondsBroken"])
+                                         if t.get("bondsBroken") else None,
+                                         failureMode=t.get("failureMode") or "")
+                                    for t in trials],
                       runs=runs, wallTime=time.time() - start)
         write_json(sub / "point.json", result)
         return result
@@ -325,10 +329,16 @@ def table_rows(study, results):
         base = dict(zip(leaves, r["point"]))
         base.update(uStarThreshold=r["uStarThreshold"], lower=r["lower"], upper=r["upper"])
         if study.kind == "threshold":
+            # How the crust failed at u*t: the trial that took off at the lowest u* (the
+            # search's upper bound), the bonds it broke and how most of them broke.
+            above = [t for t in r["searchTrials"] if t["entrained"]]
+            first = min(above, key=lambda t: t["uStar"]) if above else {}
             base.update(tolerance=r["tolerance"], trials=r["trials"],
                         ratioToSand=r["uStarThreshold"] / sand[0] if sand else None,
                         crustGrains=r["crustGrains"], bonds=r["bonds"],
-                        bondRadius=r["bondRadius"], wallTime=r["wallTime"])
+                        bondRadius=r["bondRadius"], wallTime=r["wallTime"],
+                        bondsBrokenAtThreshold=first.get("bondsBroken"),
+                        failureMode=first.get("failureMode", ""))
             rows.append(base)
         elif study.kind == "takeoff":
             for run in r["runs"]:

@@ -71,7 +71,12 @@ def arguments(argv=None):
 def write_outputs(out, results, threshold, lo, hi, tolerance, window, wall_time):
     """threshold.csv, threshold.json and responseTime.png (DESIGN section 9)."""
     results = sorted(results, key=lambda r: r["uStar"])
-    write_csv(out / "threshold.csv", ["uStar", "entrained", "responseTime"], results)
+    # (bondsBroken and failureMode: a crust's bonds broken in the trial and how most of them
+    # broke, cases.failure_mode; empty for trials reused from a search that did not record them)
+    write_csv(out / "threshold.csv", ["uStar", "entrained", "responseTime", "bondsBroken",
+                                      "failureMode"],
+              [dict(r, bondsBroken=r.get("bondsBroken"), failureMode=r.get("failureMode") or "")
+               for r in results])
     summary = dict(uStarThreshold=threshold, lower=lo, upper=hi, tolerance=tolerance,
                    window=window, trials=len(results), wallTime=wall_time,
                    trialWallTime=sum(r["wall"] for r in results))
@@ -126,8 +131,8 @@ class FinishedTrials:
 
     def add(self, r):
         with self.lock:
-            self.rows[r["uStar"]] = {k: r[k] for k in ("uStar", "entrained", "responseTime",
-                                                       "wall")}
+            self.rows[r["uStar"]] = {k: r.get(k) for k in ("uStar", "entrained", "responseTime",
+                                                           "wall", "bondsBroken", "failureMode")}
             text = json.dumps(dict(fingerprint=self.key, trials=sorted(
                 self.rows.values(), key=lambda row: row["uStar"])), indent=1) + "\n"
             tmp = self.path.with_suffix(".json.tmp")

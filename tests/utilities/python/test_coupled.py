@@ -49,3 +49,11 @@ def test_winds_table_prints_ratios_and_shields_numbers(tmp_path, capsys):
     assert lines[1].startswith("| sand | twoWayPorous | 1.200 | 1.100–1.300 | 10.0 | ")
     assert float(lines[1].split("|")[6]) == pytest.approx(coupled.shields(1.2), abs=1e-4)
     assert (tmp_path / "winds.png").stat().st_size > 1000
+
+
+def test_failure_mode_is_the_mode_most_bonds_broke_by():
+    from entrain import cases
+    assert cases.failure_mode(dict(tension=3, bending=1, shear=5, twist=0)) == "shear"
+    assert cases.failure_mode(dict(tension=2, bending=2, shear=0, twist=0)) == "tension"  # tie
+    assert cases.failure_mode(dict(tension=0, bending=0, shear=0, twist=0)) == ""
+    assert cases.failure_mode(None) == ""  # a run that did not count them
