@@ -149,7 +149,9 @@ private:
         visit(p.torque, F{"torque", load});
         // The wind's state is not in the bed file: a run starts it afresh.
         visit(p.exposure, F{"exposure", state});
-        visit(p.entrained, F{"entrained", state});
+        // (its ghosts follow it every step: a grain that takes off or lands leaves or enters
+        // the height map of the neighbouring rank in the same step as its own)
+        visit(p.entrained, F{"entrained", state | F::followsOwner});
         visit(p.fluidVelocity, F{"fluidVelocity", state});
         visit(p.dragImpulse, F{"dragImpulse", state});
         visit(p.solidFraction, F{"solidFraction", state});
