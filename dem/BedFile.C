@@ -332,6 +332,7 @@ void writeBed(const std::string& path, const Simulation<D>& sim, const BedFileIn
     w.put(bp.normalStrengthMax);
     w.put(bp.shearStrengthMin);
     w.put(bp.shearStrengthMax);
+    w.put(static_cast<std::uint8_t>(bp.stiffness)); // version 3
     const std::uint64_t sum = fnv1a(w.data().data(), w.data().size());
     std::string content(w.data().begin(), w.data().end());
     content.append(reinterpret_cast<const char*>(&sum), sizeof(sum));
@@ -444,6 +445,15 @@ Simulation<D> readBed(const std::string& path, const ContactModel& contact,
     bp.normalStrengthMax = r.getFinite("bond strength");
     bp.shearStrengthMin = r.getFinite("bond strength");
     bp.shearStrengthMax = r.getFinite("bond strength");
+    if (r.version >= 3)
+    {
+        const auto stiffness = r.get<std::uint8_t>();
+        if (stiffness > static_cast<std::uint8_t>(BondStiffness::contact))
+        {
+            throw BedFileError(path, "corrupted: unknown bond stiffness choice");
+        }
+        bp.stiffness = static_cast<BondStiffness>(stiffness);
+    }
     sim.setBondModel(bp);
     for (const auto& b : bonds)
     {

@@ -37,8 +37,8 @@ public:
     }
 };
 
-// Written: 2 (the header holds the recipe). Read: 1 and 2.
-constexpr std::uint32_t bedFileVersion = 2;
+// Written: 3 (2: the header holds the recipe; 3: the bond law's stiffness choice). Read: 1 to 3.
+constexpr std::uint32_t bedFileVersion = 3;
 
 template <int D>
 void writeBed(const std::string& path, const Simulation<D>& sim, const BedFileInfo& info);

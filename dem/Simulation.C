@@ -39,6 +39,7 @@ Simulation<D>::Simulation(const Box<D>& box, const ContactModel& contact,
         requirePositive("domain/length", box_.length[a]);
     }
     contact_.setStiffnessScale(settings_.stiffnessScale);
+    bondModel_.matchContacts(contact_.normalStiffness());
 }
 
 template <int D>
@@ -104,6 +105,7 @@ template <int D> void Simulation<D>::setStiffnessScale(double scale)
     const double springRatio = settings_.stiffnessScale / scale;
     settings_.stiffnessScale = scale;
     contact_.setStiffnessScale(scale);
+    bondModel_.matchContacts(contact_.normalStiffness()); // bond forces are kept, as the springs'
     for (auto& s : list_.shear)
     {
         s *= springRatio;
@@ -213,6 +215,7 @@ template <int D> void Simulation<D>::setBondModel(const BondModel& b)
 {
     b.validate("crust");
     bondModel_ = b;
+    bondModel_.matchContacts(contact_.normalStiffness());
     timeStepChecked_ = false;
 }
 

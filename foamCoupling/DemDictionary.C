@@ -428,6 +428,11 @@ public:
         require(key);
         return s_.range(key);
     }
+    std::size_t choice(const std::string& key, const std::vector<std::string>& names) const override
+    {
+        require(key);
+        return s_.choice(key, names);
+    }
     std::string path(const std::string& key) const override { return s_.qualified(key); }
     std::string prefix() const override { return s_.path(); }
 

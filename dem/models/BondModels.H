@@ -17,6 +17,11 @@ public:
     BondModel(const BondParameters& b = {}) : SelectedModel(ParallelBond(b)) {} // NOLINT
     BondModel(BondModels::Variant law) : SelectedModel(std::move(law)) {}       // NOLINT
 
+    // Follows the contact law's (scaled) normal stiffness kn [N/m], for laws whose stiffness does.
+    void matchContacts(double contactStiffness)
+    {
+        std::visit([contactStiffness](auto& law) { law.matchContacts(contactStiffness); }, model_);
+    }
     // [Pa/m] the stiffnesses per area of a bond between grains of radii ri and rj
     double normalStiffness(double ri, double rj) const
     {

@@ -30,4 +30,27 @@ std::pair<double, double> MapCoefficients::range(const std::string& key) const
     return it->second;
 }
 
+std::size_t MapCoefficients::choice(const std::string& key,
+                                    const std::vector<std::string>& names) const
+{
+    std::string valid;
+    for (const std::string& n : names)
+    {
+        valid += (valid.empty() ? "" : ", ") + n;
+    }
+    const auto it = words_.find(key);
+    if (it == words_.end())
+    {
+        throw InputError(path(key), "missing (expected one of: " + valid + ")");
+    }
+    for (std::size_t k = 0; k < names.size(); ++k)
+    {
+        if (names[k] == it->second)
+        {
+            return k;
+        }
+    }
+    throw InputError(path(key), "unknown '" + it->second + "' (valid: " + valid + ")");
+}
+
 } // namespace dem

@@ -162,6 +162,10 @@ void writeRunSummary(const std::string& path, const std::vector<dem::TakeoffEven
       << "  \"bondsBrokenBy\": {\"tension\": " << f.bondsBrokenBy[1]
       << ", \"bending\": " << f.bondsBrokenBy[2] << ", \"shear\": " << f.bondsBrokenBy[3]
       << ", \"twist\": " << f.bondsBrokenBy[4] << "},\n"
+      << "  \"crustTravel\": " << jsonNumber(f.crustTravel) << ",\n"
+      << "  \"sandTravel\": " << jsonNumber(f.sandTravel) << ",\n"
+      << "  \"crustSpeed\": " << jsonNumber(f.crustSpeed) << ",\n"
+      << "  \"sandSpeed\": " << jsonNumber(f.sandSpeed) << ",\n"
       << "  \"simulatedTime\": " << jsonNumber(f.simulatedTime) << ",\n"
       << "  \"wallTime\": " << jsonNumber(f.wallTime) << ",\n"
       << "  \"cpuTime\": " << jsonNumber(f.cpuTime) << ",\n"

@@ -19,6 +19,9 @@ struct RunFigures
                                 // largest): what the machine's load does not change
     std::size_t bondsBroken = 0;
     std::array<std::size_t, 5> bondsBrokenBy{}; // by dem::BondFailure (none, tension, ...)
+    // The bed's downwind motion (dem::BedMotion): mean travel [m] over the run and mean velocity
+    // [m/s] at its end of the crust's grains and of the sand's grains not held; NaN without any.
+    double crustTravel = 0.0, sandTravel = 0.0, crustSpeed = 0.0, sandSpeed = 0.0;
     long grains = 0;
     long crustGrains = 0;
     long bonds = 0;

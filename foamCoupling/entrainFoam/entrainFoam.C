@@ -22,6 +22,7 @@
 // bed with OpenFOAM (SolvedWind.H, docs/coupling.md). Every mode runs through the one time loop
 // below, with the wind behind WindSource (WindSource.H).
 
+#include "BedMotion.H"
 #include "BedSetup.H"
 #include "DemDictionary.H"
 #include "Entrainment.H"
@@ -132,6 +133,7 @@ template <int D> struct Run
     entrain::WindSource<D>& wind;
     dem::WindDrag<D>& drag;
     dem::EntrainmentMonitor<D>& monitor;
+    dem::BedMotion<D>& motion;
     entrain::Output<D>& output;
     Ranks<D>& ranks;
     const dem::BedSummary& bed;
@@ -154,6 +156,7 @@ template <int D> bool timeLoop(Run<D>& r, Clock::time_point start)
         for (int sub = 0; sub < n; ++sub)
         {
             r.sim.step();
+            r.motion.add(r.sim, r.sim.timeStep());
             const bool found = r.monitor.check(r.sim) > 0;
             if (r.o.stopAfter > 0 && r.ranks.any(found) &&
                 static_cast<long>(r.ranks.sum(r.monitor.events().size())) >= r.o.stopAfter)
@@ -214,6 +217,15 @@ void finish(Run<D>& r, Clock::time_point start, double cpuStart, long firstDemSt
     for (const auto& b : breaks)
     {
         ++f.bondsBrokenBy[static_cast<int>(b.failure)];
+    }
+    const auto grains = r.motion.count(r.sim);
+    for (auto kind : {dem::BedMotion<D>::crust, dem::BedMotion<D>::sand})
+    {
+        const double n = r.ranks.sum(grains[kind]);
+        const double travel = n > 0 ? r.ranks.sum(r.motion.travelSum(kind)) / n : std::nan("");
+        const double speed = n > 0 ? r.ranks.sum(r.motion.lastVelocitySum(kind)) / n : std::nan("");
+        (kind == dem::BedMotion<D>::crust ? f.crustTravel : f.sandTravel) = travel;
+        (kind == dem::BedMotion<D>::crust ? f.crustSpeed : f.sandSpeed) = speed;
     }
     const std::string out = r.o.caseDir + "/postProcessing/entrainment";
     if (r.ranks.master())
@@ -316,7 +328,8 @@ template <int D> void run(const entrain::CaseSettings& s, const RunOptions& o, F
         return; // -spinUpOnly
     }
     Foam::Info << "Observation window " << o.endTime << " s" << Foam::endl;
-    Run<D> r{s, o, sim, *wind, drag, monitor, output, ranks, bed};
+    dem::BedMotion<D> motion;
+    Run<D> r{s, o, sim, *wind, drag, monitor, motion, output, ranks, bed};
     const long firstDemStep = sim.steps();
     if (!o.restart)
     {

@@ -1,6 +1,7 @@
 // Bed creation, figures, crust installation and the bed file.
 #include "Bed.H"
 #include "BedFile.H"
+#include "BedMotion.H"
 #include "Exposure.H"
 #include "TestHelpers.H"
 
@@ -435,7 +436,7 @@ TEST(BedFile, BrokenFilesGiveClearErrors)
 
 namespace
 {
-// Reads the file's bytes in the order of format versions 1 and 2, independently of BedFile.C.
+// Reads the file's bytes in the order of format versions 1 to 3, independently of BedFile.C.
 class ByteCursor
 {
 public:
@@ -534,8 +535,9 @@ template <int D> void checkGrainRecordLayout()
         EXPECT_EQ(c.vector<D>(), sim.wallShear(0)[i]);
         EXPECT_EQ(c.vector<D>(), sim.wallShear(1)[i]);
     }
-    // What follows the grains: no contact, no bond, the bond parameters, the checksum.
-    c.skip(6 * 8 + 8);
+    // What follows the grains: no contact, no bond, the bond parameters and (version 3) the bond
+    // stiffness choice, the checksum.
+    c.skip(6 * 8 + 1 + 8);
     EXPECT_EQ(c.left(), 0u);
 
     // Read back: the saved fields as written, the others as in a grain just added.
@@ -555,9 +557,9 @@ template <int D> void checkGrainRecordLayout()
 } // namespace
 
 // The bed file's grain record is the saved fields of the table of per-grain fields in its order;
-// this pins that order to the one of format versions 1 and 2, byte by byte, so that a field added
+// this pins that order to the one of format versions 1 to 3, byte by byte, so that a field added
 // to the table or moved in it cannot change the format unnoticed.
-TEST(BedFile, GrainRecordHasTheLayoutOfVersions1And2)
+TEST(BedFile, GrainRecordHasTheLayoutOfVersions1To3)
 {
     checkGrainRecordLayout<2>();
     checkGrainRecordLayout<3>();
@@ -614,12 +616,13 @@ TEST(BedBuilder, RecipeNamesTheKeyThatChangesTheGrains)
 
 namespace
 {
-// A version-1 file: the same content without the recipe (the format before it was recorded).
-std::vector<char> versionOne(const std::vector<char>& v2, std::size_t recipeLength)
+// A version-1 file: the same content without the recipe (the format before it was recorded) and
+// without the bond stiffness choice (the last byte before the checksum, from version 3).
+std::vector<char> versionOne(const std::vector<char>& v3, std::size_t recipeLength)
 {
     const std::size_t recipeAt = 8 + 4 + 4 + 5 * 8; // magic, version, dimension, five facts
-    std::vector<char> v1(v2.begin(), v2.begin() + recipeAt);
-    v1.insert(v1.end(), v2.begin() + recipeAt + 4 + recipeLength, v2.end() - 8);
+    std::vector<char> v1(v3.begin(), v3.begin() + recipeAt);
+    v1.insert(v1.end(), v3.begin() + recipeAt + 4 + recipeLength, v3.end() - 8 - 1);
     const std::uint32_t one = 1;
     std::memcpy(v1.data() + 8, &one, 4);
     std::uint64_t h = 1469598103934665603ULL; // FNV-1a, as the file's checksum
@@ -656,6 +659,25 @@ TEST(BedFile, RecordsTheRecipeAndStillReadsVersionOneFiles)
         ASSERT_EQ(a.particles().position[i], b.particles().position[i]) << "grain " << i;
     }
     EXPECT_EQ(a.contactHistory().size(), b.contactHistory().size());
+}
+
+// A restart keeps the crust's bond stiffness choice (format version 3): a bed whose bonds have the
+// contacts' modulus reads back with it, and so with their stiffness.
+TEST(BedFile, KeepsTheBondStiffnessChoice)
+{
+    auto sim = narrowBed();
+    BondParameters bp;
+    bp.stiffness = BondStiffness::contact;
+    sim.setBondModel(bp);
+    const std::string path = tempPath("bedStiffness.dat");
+    writeBed(path, sim, BedFileInfo{2, diameter, density, 1, 0, 0, ""});
+    const auto back = readBed<2>(path, ContactParameters{}, EngineSettings<2>{});
+    const ParallelBond* law = back.bondModel().as<ParallelBond>();
+    ASSERT_NE(law, nullptr);
+    EXPECT_EQ(law->coeffs().stiffness, BondStiffness::contact);
+    EXPECT_EQ(back.bondNormalStiffness(radius, radius), sim.bondNormalStiffness(radius, radius));
+    EXPECT_NEAR(back.bondNormalStiffness(radius, radius) * M_PI * radius * radius,
+                back.contact().normalStiffness(), 1e-9 * back.contact().normalStiffness());
 }
 
 template <class T> class ExposureTest : public ::testing::Test
@@ -741,4 +763,46 @@ TYPED_TEST(ExposureTest, MapOfStillGrainsWithTheMovingOnesAddedIsTheWholeMap)
         p.position[moving[0]][verticalAxis] += 5 * diameter; // lifted above the heap
         p.position[moving[0]][0] += 0.37 * diameter;
     }
+}
+
+// The bed's motion over a run (dem::BedMotion): the crust's mean travel is the integral of its
+// velocity, unwrapped across the periodic seam (a sheet may slide further than the box); sand
+// held by the fixed bottom is not counted, free sand is.
+template <class T> class BedMotionTest : public ::testing::Test
+{
+};
+TYPED_TEST_SUITE(BedMotionTest, Dimensions);
+
+TYPED_TEST(BedMotionTest, FollowsTheCrustAcrossTheSeamAndLeavesHeldSandOut)
+{
+    constexpr int D = TypeParam::value;
+    EngineSettings<D> s;
+    s.gravity.setZero();
+    s.stiffnessScale = 1e-4; // (no grain touches another: only the time step's limit)
+    const double length = 10 * diameter;
+    Simulation<D> sim(box<D>(length, 20 * diameter, length), ContactParameters{}, s);
+    sim.addGrain(vec<D>(2 * diameter, 10 * diameter, 2 * diameter), radius, density, Group::crust);
+    sim.addGrain(vec<D>(6 * diameter, 14 * diameter, 6 * diameter), radius, density, Group::crust);
+    sim.addGrain(vec<D>(2 * diameter, 2 * diameter, 2 * diameter), radius, density); // free sand
+    sim.addGrain(vec<D>(6 * diameter, radius, 6 * diameter), radius, density);       // held sand
+    sim.fixGrain(3);
+    sim.particles().velocity[0][0] = 0.5; // [m/s]
+    sim.particles().velocity[1][0] = 0.3;
+    sim.particles().velocity[2][0] = 0.1;
+    sim.setTimeStep(2e-6);
+    BedMotion<D> motion;
+    const long steps = 5000; // 0.01 s: the first crust grain crosses the seam twice
+    for (long k = 0; k < steps; ++k)
+    {
+        sim.step();
+        motion.add(sim, sim.timeStep());
+    }
+    const double t = steps * 2e-6;
+    const auto n = motion.count(sim);
+    EXPECT_EQ(n[BedMotion<D>::crust], 2.0);
+    EXPECT_EQ(n[BedMotion<D>::sand], 1.0); // the held grain is not counted
+    EXPECT_NEAR(motion.travelSum(BedMotion<D>::crust) / 2.0, 0.4 * t, 1e-12);
+    EXPECT_GT(0.5 * t, length); // further than the box
+    EXPECT_NEAR(motion.travelSum(BedMotion<D>::sand), 0.1 * t, 1e-12);
+    EXPECT_NEAR(motion.lastVelocitySum(BedMotion<D>::crust), 0.8, 1e-12);
 }

@@ -62,6 +62,11 @@ public:
         read.push_back(key);
         return MapCoefficients::range(key);
     }
+    std::size_t choice(const std::string& key, const std::vector<std::string>& names) const override
+    {
+        read.push_back(key);
+        return MapCoefficients::choice(key, names);
+    }
     mutable std::vector<std::string> read;
 };
 
@@ -74,6 +79,7 @@ TEST(Models, EachModelDeclaresTheKeysItReads)
     LinearSpringDashpot::read(contact);
     EXPECT_EQ(contact.read, ContactModels::keysOf("linearSpringDashpot"));
     Recording bond("b");
+    bond.setWord("stiffness", "youngsModulus");
     bond.set("youngsModulus", 1e6).set("stiffnessRatio", 1).set("normalStrength", 4e4, 5e4);
     bond.set("shearStrength", 4e4, 5e4);
     ParallelBond::read(bond);

@@ -195,6 +195,182 @@ TYPED_TEST(ParallelBondTest, ChainDeflectsAsAnEulerBernoulliCantilever)
     EXPECT_LT(sim.maxSpeed(), 1e-3 * deflection / period); // at rest: static deflection
 }
 
+namespace
+{
+// A straight chain of `bonds` + 1 touching grains along x, each bonded to the next, grain 0 held
+// (the clamp), at the shipped settings of the crust cases: Table 1 contacts at stiffness scale
+// 1e-3, the time step at 0.2 of the stable limit, the bond radius of CS = 100 G and Table 1's
+// strengths; no gravity. `load` acts on the last grain; a viscous damping of `rate` [1/s] on
+// every grain brings the chain to rest. Returns the last grain's displacement at rest.
+// omega [1/s]: the chain's lowest mode under the load; the damping is critical for it.
+template <int D>
+Vec<D> chainAtRest(const BondParameters& bp, int bonds, const Vec<D>& load, double omega)
+{
+    const double rate = 2.0 * omega, restTime = 20.0 / omega;
+    EngineSettings<D> s;
+    s.gravity.setZero();
+    s.stiffnessScale = 1e-3;
+    Simulation<D> sim(box<D>(40 * diameter, 40 * diameter, 40 * diameter), ContactParameters{}, s);
+    sim.setBondModel(bp);
+    const double rb = bondRadiusFromStrength(100.0, grainMass() * 9.81, bp.meanNormalStrength());
+    for (int k = 0; k <= bonds; ++k)
+    {
+        sim.addGrain(vec<D>(5 * diameter + k * diameter, 20 * diameter, 20 * diameter), radius,
+                     density);
+        if (k > 0)
+        {
+            sim.addBond(k - 1, k, rb, bp.normalStrengthMin, bp.shearStrengthMin);
+        }
+    }
+    sim.fixGrain(0);
+    const Vec<D> start = sim.particles().position[bonds];
+    sim.addForceHook(
+        [&](Simulation<D>& sm)
+        {
+            auto& p = sm.particles();
+            p.force[bonds] += load;
+            for (std::size_t i = 0; i < p.size(); ++i)
+            {
+                p.force[i] -= rate * p.mass[i] * p.velocity[i];
+                p.torque[i] -= rate * 0.4 * p.mass[i] * radius * radius * p.angularVelocity[i];
+            }
+        });
+    sim.setTimeStep(0.2 * sim.criticalTimeStep());
+    sim.run(static_cast<long>(restTime / sim.timeStep()));
+    EXPECT_EQ(sim.intactBonds(), static_cast<std::size_t>(bonds)); // elastic: none broke
+    const Vec<D> moved = sim.particles().position[bonds] - start;
+    EXPECT_LT(sim.maxSpeed() / omega, 1e-3 * moved.norm()); // at rest
+    return moved;
+}
+
+// The bond's modulus [Pa] of each stiffness choice at the chain's settings: E, or the contacts'
+// kn L / (pi r^2) with kn at stiffness scale 1e-3.
+double chainModulus(const BondParameters& bp)
+{
+    return bp.stiffness == BondStiffness::contact ? 2e6 * 1e-3 * diameter / (M_PI * radius * radius)
+                                                  : bp.youngsModulus;
+}
+
+BondParameters withStiffness(BondStiffness choice)
+{
+    BondParameters bp; // Table 1: E = 1e6 Pa, strengths 4e4..5e4 Pa
+    bp.stiffness = choice;
+    return bp;
+}
+} // namespace
+
+// A chain of touching grains bends as an Euler–Bernoulli cantilever of the bond's E I_b: the
+// contacts (central forces, no rolling resistance) take no part in bending, since the bond turns
+// about its axis's midpoint and the centres keep their distance. Tip load for a deflection of
+// 1e-3 of the length; each bond is a rotational spring E I_b / L at its midpoint, so the chain of
+// n bonds deflects as a beam of length n L to 1/(4 n^2) (0.7 % for 6 bonds).
+TYPED_TEST(ParallelBondTest, ATouchingChainAtTheShippedSettingsBendsAsABeamOfTheBondsModulus)
+{
+    constexpr int D = TypeParam::value;
+    const int bonds = 6;
+    const double length = bonds * diameter;
+    const double rb = bondRadiusFromStrength(100.0, grainMass() * 9.81, 4.5e4);
+    const double inertia = bond::secondMoment(rb);
+    for (BondStiffness choice : {BondStiffness::youngsModulus, BondStiffness::contact})
+    {
+        const BondParameters bp = withStiffness(choice);
+        const double e = chainModulus(bp);
+        const double k = 3.0 * e * inertia / std::pow(length, 3); // [N/m] at the tip
+        const double load = 1e-3 * length * k;
+        const double omega = std::sqrt(k / (0.25 * bonds * grainMass()));
+        Vec<D> down = Vec<D>::Zero();
+        down[verticalAxis] = -load;
+        const Vec<D> moved = chainAtRest<D>(bp, bonds, down, omega);
+        const double eulerBernoulli = load / k;
+        EXPECT_NEAR(-moved[verticalAxis] / eulerBernoulli, 1.0, 0.02)
+            << "stiffness " << ParallelBond::stiffnessNames()[static_cast<int>(choice)];
+        // the largest tensile stress, at the clamp, is far below sigma_c: an elastic response
+        EXPECT_LT(load * length * rb / inertia, 1e-2 * bp.normalStrengthMin);
+    }
+}
+
+// Along its axis the same chain is two springs: in tension the bonds alone (n L / (E A_b)); in
+// compression the bonds and the contacts in parallel (n / (kn + kn_b A_b)), since touching grains
+// push on each other through the contact law. With the paper's E the bond is some 1600 times
+// softer than the scaled contact at CS 100 G; with the contacts' modulus, (r / r_b)^2 = 130 times.
+TYPED_TEST(ParallelBondTest,
+           ATouchingChainIsHeldInTensionByItsBondsAndInCompressionAlsoByItsContacts)
+{
+    constexpr int D = TypeParam::value;
+    const int bonds = 6;
+    const double rb = bondRadiusFromStrength(100.0, grainMass() * 9.81, 4.5e4);
+    const double kn = 2e6 * 1e-3; // [N/m] the scaled contact
+    for (BondStiffness choice : {BondStiffness::youngsModulus, BondStiffness::contact})
+    {
+        const BondParameters bp = withStiffness(choice);
+        const double bond = chainModulus(bp) / diameter * bond::area(rb); // [N/m] kn_b A_b
+        for (double sign : {1.0, -1.0})
+        {
+            const double spring = sign > 0 ? bond : bond + kn; // one link
+            const double k = spring / bonds;
+            // a stretch of 1e-4 d per link
+            const double load = 1e-4 * diameter * spring;
+            const double omega = std::sqrt(k / (0.5 * bonds * grainMass()));
+            Vec<D> pull = Vec<D>::Zero();
+            pull[0] = sign * load;
+            const Vec<D> moved = chainAtRest<D>(bp, bonds, pull, omega);
+            EXPECT_NEAR(moved[0] / (sign * load / k), 1.0, 0.01)
+                << (sign > 0 ? "tension" : "compression") << ", stiffness "
+                << ParallelBond::stiffnessNames()[static_cast<int>(choice)];
+        }
+    }
+}
+
+// stiffness contact: kn_b = kn / (pi min(ri, rj)^2), following the stiffness scale; the paper's
+// E / L does not move with it.
+TEST(ParallelBond, StiffnessContactFollowsTheContactsAndTheirScale)
+{
+    EngineSettings<2> s;
+    s.stiffnessScale = 1e-3;
+    Simulation<2> sim(box<2>(20 * diameter, 20 * diameter), ContactParameters{}, s);
+    const double ri = radius, rj = 0.8 * radius;
+    sim.setBondModel(withStiffness(BondStiffness::youngsModulus));
+    EXPECT_NEAR(sim.bondNormalStiffness(ri, rj), 1e6 / (ri + rj), 1e-6 * 1e6 / (ri + rj));
+    sim.setStiffnessScale(1e-2);
+    EXPECT_NEAR(sim.bondNormalStiffness(ri, rj), 1e6 / (ri + rj), 1e-6 * 1e6 / (ri + rj));
+    sim.setBondModel(withStiffness(BondStiffness::contact));
+    const double matched = 2e6 * 1e-2 / (M_PI * rj * rj);
+    EXPECT_NEAR(sim.bondNormalStiffness(ri, rj) / matched, 1.0, 1e-12);
+    sim.setStiffnessScale(1e-3);
+    EXPECT_NEAR(sim.bondNormalStiffness(ri, rj) / (0.1 * matched), 1.0, 1e-12);
+    EXPECT_NEAR(sim.bondModel().shearStiffness(ri, rj), sim.bondNormalStiffness(ri, rj), 1e-9);
+}
+
+// The choice is read from parallelBondCoeffs/stiffness; youngsModulus beside stiffness contact
+// is refused (it would be ignored).
+TEST(ParallelBond, ReadsTheStiffnessChoiceAndRefusesAModulusItWouldIgnore)
+{
+    MapCoefficients c("crust/parallelBondCoeffs");
+    c.set("stiffnessRatio", 1).set("normalStrength", 4e4, 5e4).set("shearStrength", 4e4, 5e4);
+    c.set("youngsModulus", 1e6);
+    EXPECT_EQ(ParallelBond::read(c).coeffs().stiffness, BondStiffness::youngsModulus);
+    c.setWord("stiffness", "youngsModulus");
+    EXPECT_EQ(ParallelBond::read(c).coeffs().youngsModulus, 1e6);
+    c.setWord("stiffness", "contact");
+    try
+    {
+        ParallelBond::read(c);
+        ADD_FAILURE() << "youngsModulus with stiffness contact was accepted";
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_NE(std::string(e.what()).find("crust/parallelBondCoeffs/youngsModulus"),
+                  std::string::npos)
+            << e.what();
+    }
+    MapCoefficients m("crust/parallelBondCoeffs");
+    m.set("stiffnessRatio", 1).set("normalStrength", 4e4, 5e4).set("shearStrength", 4e4, 5e4);
+    m.setWord("stiffness", "contact");
+    EXPECT_EQ(ParallelBond::read(m).coeffs().stiffness, BondStiffness::contact);
+    m.setWord("stiffness", "glue");
+    EXPECT_THROW(ParallelBond::read(m), InputError);
+}
+
 TEST(ParallelBond, RadiusFromCrustStrength)
 {
     const double weight = grainMass() * 9.81; // G [N]

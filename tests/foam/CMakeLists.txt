@@ -52,7 +52,8 @@ set(_errorsDictionary
     negativeDensity zeroDiameter dampingRatioOne negativeFriction timeStepAboveLimit
     sleepingNegativeSpeed sleepingNotASwitch grainShareZero grainShareAboveOne grainShareMisspelt
     profileCoupled gustsWrongMode gustsSleeping gustsNegativeVariance gustsZeroLifetime
-    settleTimeStepAboveLimit crustTooThick fixedBottomTooDeep crackTooNarrow plateTooLong notANumber infinity emptyBed corruptedBed otherDiameter
+    settleTimeStepAboveLimit crustTooThick fixedBottomTooDeep crackTooNarrow plateTooLong
+    bondStiffnessUnknown youngsModulusWithContact notANumber infinity emptyBed corruptedBed otherDiameter
     otherCutHeight)
 set(_errorsEntrainFoamOnly missingBed endTimeZero endTimeNegative stopAfterNegative twoWay
     coupledNoMesh)

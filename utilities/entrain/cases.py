@@ -198,7 +198,9 @@ def run_trial(case, trials, u, runner, stop_after=1, seed=None):
     return dict(uStar=u, entrained=int(summary["entrained"]),
                 responseTime=summary["responseTime"], wall=time.time() - start, trial=trial,
                 bondsBroken=summary.get("bondsBroken"),
-                failureMode=failure_mode(summary.get("bondsBrokenBy")))
+                failureMode=failure_mode(summary.get("bondsBrokenBy")),
+                entrainedCrust=summary.get("entrainedCrust"),
+                crustTravel=summary.get("crustTravel"), sandTravel=summary.get("sandTravel"))
 
 
 FAILURE_MODES = ("tension", "bending", "shear", "twist")

@@ -11,6 +11,8 @@ varies (docs/studies.md):
     points      (0 100 200);            // one value per point, or ((v1 v2) ...) for 2 keys
     threshold   { lower 0.05; upper 1; tolerance 0.01; }   // [m/s] thresholdSearch bracket
     fit         linear;                 // threshold studies: linear | plateau | none
+    pointSetup  (porousSpinUp . 3.2);   // optional: a function of cases/bin/RunFunctions and
+                                        // its arguments, run in each point after its bed
     uStarRatios (1.5 2 3);              // takeoff, responseTime: runs at these multiples of u*t
     events      40;                     // takeoff: each run ends at this many take-offs
 
@@ -136,13 +138,20 @@ class Study:
             if events < 1 or events != int(events):
                 raise StudyError("%s: events must be a whole number >= 1" % where)
             self.events = int(events)
+        setup = d.get("pointSetup", [])
+        self.point_setup = [setup] if isinstance(setup, str) else setup
+        if not isinstance(self.point_setup, list) or not all(isinstance(w, str)
+                                                             for w in self.point_setup):
+            raise StudyError("%s: pointSetup must be a function of cases/bin/RunFunctions and its "
+                             "arguments, e.g. pointSetup (porousSpinUp . 3.2);" % where)
         self.shared_bed = not any(p.startswith(BED_KEYS) for p in self.parameters)
         # Anything that changes a point's answer: the case's dictionaries and the search settings.
         digest = hashlib.sha1()
         for f in ("constant/demProperties", "system/controlDict"):
             digest.update((case / f).read_bytes())
         digest.update(json.dumps([self.kind, self.lower, self.upper, self.tolerance,
-                                  self.ratios, self.events]).encode())
+                                  self.ratios, self.events] +
+                                 ([self.point_setup] if self.point_setup else [])).encode())
         self.settings_hash = digest.hexdigest()
 
     def point_from_list(self, item, where):
@@ -229,6 +238,11 @@ class PointRunner:
         dictionary.set_entries(sub / "constant" / "demProperties",
                                {key: "%.10g" % v for key, v in zip(s.parameters, point)})
         cases.run_logged(self.bed_maker + ["-case", str(sub)], sub, "log.createBed")
+        if s.point_setup:
+            # what the point needs beyond its bed (a mesh over its surface, a spun-up flow)
+            functions = cases.ROOT / "cases" / "bin" / "RunFunctions"
+            cases.run_logged(["bash", "-c", '. "%s" && "$@"' % functions, "pointSetup"] +
+                             s.point_setup, sub, "log.pointSetup")
         write_atomic(sub / "settings.json", json.dumps(settings) + "\n")
 
     def threshold(self, sub):
@@ -304,7 +318,10 @@ class PointRunner:
                                          if t["responseTime"] else None,
                                          bondsBroken=int(t["bondsBroken"])
                                          if t.get("bondsBroken") else None,
-                                         failureMode=t.get("failureMode") or "")
+                                         failureMode=t.get("failureMode") or "",
+                                         **{k: float(t[k]) if t.get(k) else None
+                                            for k in ("entrainedCrust", "crustTravel",
+                                                      "sandTravel")})
                                     for t in trials],
                       runs=runs, wallTime=time.time() - start)
         write_json(sub / "point.json", result)
@@ -338,7 +355,10 @@ def table_rows(study, results):
                         crustGrains=r["crustGrains"], bonds=r["bonds"],
                         bondRadius=r["bondRadius"], wallTime=r["wallTime"],
                         bondsBrokenAtThreshold=first.get("bondsBroken"),
-                        failureMode=first.get("failureMode", ""))
+                        failureMode=first.get("failureMode", ""),
+                        crustEntrainedAtThreshold=first.get("entrainedCrust"),
+                        crustTravelAtThreshold=first.get("crustTravel"),
+                        sandTravelAtThreshold=first.get("sandTravel"))
             rows.append(base)
         elif study.kind == "takeoff":
             for run in r["runs"]:

@@ -72,10 +72,12 @@ def write_outputs(out, results, threshold, lo, hi, tolerance, window, wall_time)
     """threshold.csv, threshold.json and responseTime.png (DESIGN section 9)."""
     results = sorted(results, key=lambda r: r["uStar"])
     # (bondsBroken and failureMode: a crust's bonds broken in the trial and how most of them
-    # broke, cases.failure_mode; empty for trials reused from a search that did not record them)
-    write_csv(out / "threshold.csv", ["uStar", "entrained", "responseTime", "bondsBroken",
-                                      "failureMode"],
-              [dict(r, bondsBroken=r.get("bondsBroken"), failureMode=r.get("failureMode") or "")
+    # broke, cases.failure_mode; entrainedCrust: the take-offs that were crust grains;
+    # crustTravel, sandTravel [m]: the mean downwind travel of the crust's grains and of the free
+    # sand's over the trial. Empty for trials reused from a search that did not record them.)
+    extra = ("bondsBroken", "failureMode", "entrainedCrust", "crustTravel", "sandTravel")
+    write_csv(out / "threshold.csv", ["uStar", "entrained", "responseTime"] + list(extra),
+              [dict(r, **{k: r.get(k) if r.get(k) is not None else "" for k in extra})
                for r in results])
     summary = dict(uStarThreshold=threshold, lower=lo, upper=hi, tolerance=tolerance,
                    window=window, trials=len(results), wallTime=wall_time,
@@ -132,7 +134,9 @@ class FinishedTrials:
     def add(self, r):
         with self.lock:
             self.rows[r["uStar"]] = {k: r.get(k) for k in ("uStar", "entrained", "responseTime",
-                                                           "wall", "bondsBroken", "failureMode")}
+                                                           "wall", "bondsBroken", "failureMode",
+                                                           "entrainedCrust", "crustTravel",
+                                                           "sandTravel")}
             text = json.dumps(dict(fingerprint=self.key, trials=sorted(
                 self.rows.values(), key=lambda row: row["uStar"])), indent=1) + "\n"
             tmp = self.path.with_suffix(".json.tmp")

@@ -11,7 +11,10 @@ namespace dem
 
 void BondParameters::validate(const std::string& prefix) const
 {
-    requirePositive(prefix + "/youngsModulus", youngsModulus);
+    if (stiffness == BondStiffness::youngsModulus)
+    {
+        requirePositive(prefix + "/youngsModulus", youngsModulus);
+    }
     requirePositive(prefix + "/stiffnessRatio", stiffnessRatio);
     requirePositive(prefix + "/normalStrength", normalStrengthMin);
     requirePositive(prefix + "/shearStrength", shearStrengthMin);
@@ -28,7 +31,21 @@ double bondRadiusFromStrength(double crustStrength, double grainWeight, double m
 ParallelBond ParallelBond::read(const Coefficients& coeffs)
 {
     BondParameters b;
-    b.youngsModulus = coeffs.number("youngsModulus");
+    b.stiffness = static_cast<BondStiffness>(coeffs.choiceOr("stiffness", stiffnessNames(), 0));
+    if (b.stiffness == BondStiffness::youngsModulus)
+    {
+        b.youngsModulus = coeffs.number("youngsModulus");
+    }
+    else if (coeffs.found("youngsModulus"))
+    {
+        throw InputError(coeffs.path("youngsModulus"),
+                         "is not used with stiffness contact (the bond then has the contacts' "
+                         "modulus): remove it, or choose stiffness youngsModulus");
+    }
+    else
+    {
+        b.youngsModulus = 0.0; // not used
+    }
     b.stiffnessRatio = coeffs.number("stiffnessRatio");
     std::tie(b.normalStrengthMin, b.normalStrengthMax) = coeffs.range("normalStrength");
     std::tie(b.shearStrengthMin, b.shearStrengthMax) = coeffs.range("shearStrength");
@@ -50,6 +67,16 @@ ParallelBond ParallelBond::read(const Coefficients& coeffs)
 
 std::vector<std::pair<std::string, double>> ParallelBond::coefficientList() const
 {
+    if (coeffs_.stiffness == BondStiffness::contact)
+    {
+        return {{"stiffnessFromContacts", 1.0},
+                {"contactStiffness", contactStiffness_},
+                {"stiffnessRatio", coeffs_.stiffnessRatio},
+                {"normalStrengthMin", coeffs_.normalStrengthMin},
+                {"normalStrengthMax", coeffs_.normalStrengthMax},
+                {"shearStrengthMin", coeffs_.shearStrengthMin},
+                {"shearStrengthMax", coeffs_.shearStrengthMax}};
+    }
     return {{"youngsModulus", coeffs_.youngsModulus},
             {"stiffnessRatio", coeffs_.stiffnessRatio},
             {"normalStrengthMin", coeffs_.normalStrengthMin},

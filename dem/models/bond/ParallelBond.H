@@ -12,19 +12,27 @@
 //       parallelBondCoeffs
 //       {
 //   property                meaning                                          unit  default
-//   youngsModulus           E; bond normal stiffness per area kn_b = E / L   Pa    1e6 (Table 1)
+//   stiffness               youngsModulus | contact (below)                  -     youngsModulus
+//   youngsModulus           E (stiffness youngsModulus only)                 Pa    1e6 (Table 1)
 //   stiffnessRatio          kn/ks of the bond (shear stiffness ks_b = kn_b/ratio) -   1
 //   normalStrength          sigma_c range (min max), drawn per bond          Pa    (4e4 5e4)
 //   shearStrength           tau_c range (min max), drawn per bond            Pa    (4e4 5e4)
 //       }
 //       strength            CS = F_phi / G, sets r_b from mean(sigma_c) pi r_b^2 = CS G  -
 //   }
-// The bond stiffness is E / L whatever numerics/stiffnessScale (the contacts' speed knob).
+// The bond's normal stiffness per area kn_b [Pa/m] (docs/entrainment.md, "The bonds' stiffness"):
+//   youngsModulus  kn_b = E / L, L = r_i + r_j: the paper's. E is a material constant of the bond,
+//                  not scaled by numerics/stiffnessScale (the contacts' speed knob).
+//   contact        the bond has the contacts' modulus E_c = kn L / (pi r^2), r = min(r_i, r_j),
+//                  so kn_b = kn / (pi r^2) and a bond of the grain's radius is as stiff as the
+//                  contact (kn_b A_b = kn (r_b / r)^2): Potyondy & Cundall's choice of one modulus
+//                  for grains and cement. kn is the contact law's, stiffnessScale included.
 #pragma once
 
 #include "Space.H"
 #include "models/Coefficients.H"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -34,9 +42,17 @@
 namespace dem
 {
 
+// Where the bond's stiffness comes from (the header above).
+enum class BondStiffness : std::uint8_t
+{
+    youngsModulus = 0,
+    contact = 1
+};
+
 struct BondParameters
 {
-    double youngsModulus = 1e6;     // [Pa] E, Table 1
+    BondStiffness stiffness = BondStiffness::youngsModulus;
+    double youngsModulus = 1e6;     // [Pa] E, Table 1 (stiffness youngsModulus)
     double stiffnessRatio = 1.0;    // [-] kn_b / ks_b, as kn/ks of the contacts (Table 1)
     double normalStrengthMin = 4e4; // [Pa] sigma_c, Table 1
     double normalStrengthMax = 5e4; // [Pa]
@@ -122,8 +138,10 @@ public:
     // The keys of parallelBondCoeffs.
     static std::vector<std::string> keys()
     {
-        return {"youngsModulus", "stiffnessRatio", "normalStrength", "shearStrength"};
+        return {"stiffness", "youngsModulus", "stiffnessRatio", "normalStrength", "shearStrength"};
     }
+    // The names of BondStiffness, in its order.
+    static std::vector<std::string> stiffnessNames() { return {"youngsModulus", "contact"}; }
 
     const BondParameters& coeffs() const { return coeffs_; }
     std::vector<std::pair<std::string, double>> coefficientList() const;
@@ -138,9 +156,22 @@ public:
     }
     double meanNormalStrength() const { return coeffs_.meanNormalStrength(); }
 
-    // [Pa/m] normal stiffness per area of a bond between grains of radii ri and rj: E / L, L the
-    // centre distance; the shear stiffness is this over stiffnessRatio.
-    double normalStiffness(double ri, double rj) const { return coeffs_.youngsModulus / (ri + rj); }
+    // The contact law's normal stiffness kn [N/m] (scaled), which stiffness contact follows; the
+    // simulation sets it with the bond law and at every change of the stiffness scale.
+    void matchContacts(double contactStiffness) { contactStiffness_ = contactStiffness; }
+
+    // [Pa/m] normal stiffness per area of a bond between grains of radii ri and rj: E / L (L the
+    // centre distance) or kn / (pi min(ri, rj)^2); the shear stiffness is this over
+    // stiffnessRatio.
+    double normalStiffness(double ri, double rj) const
+    {
+        if (coeffs_.stiffness == BondStiffness::contact)
+        {
+            const double r = std::min(ri, rj);
+            return contactStiffness_ / (M_PI * r * r);
+        }
+        return coeffs_.youngsModulus / (ri + rj);
+    }
     double shearStiffness(double ri, double rj) const
     {
         return normalStiffness(ri, rj) / coeffs_.stiffnessRatio;
@@ -153,7 +184,7 @@ public:
     bool advance(Bond<D>& b, double ri, double rj, const Vec<D>& normal, double vn,
                  const Vec<D>& slip, const Spin<D>& relativeSpin, double historyDt) const
     {
-        const double kn = normalStiffness(ri, rj);             // [Pa/m] per area, E / L
+        const double kn = normalStiffness(ri, rj);             // [Pa/m] per area
         const double ks = kn * (1.0 / coeffs_.stiffnessRatio); // (as shearStiffness)
         const double area = bond::area(b.radius);
         const double inertia = bond::secondMoment(b.radius);
@@ -218,6 +249,7 @@ public:
 
 private:
     BondParameters coeffs_;
+    double contactStiffness_ = 0.0; // [N/m] kn of the contacts, for stiffness contact
 };
 
 } // namespace dem

@@ -1,0 +1,83 @@
+// How far the bed moved downwind over a run, by group: the mean distance the crust's grains and
+// the free sand's grains (those not held by bed/fixedBottom) travelled along x, the time integral
+// of their mean velocity (unwrapped: a sheet may slide further than the periodic box). It tells a
+// crust's failures apart: a sheet sliding over the sand travels with the sand at rest; a bed
+// sheared beneath its crust moves both; a crust torn from above moves neither.
+#pragma once
+
+#include "Simulation.H"
+
+#include <array>
+#include <cstddef>
+
+namespace dem
+{
+
+template <int D> class BedMotion
+{
+public:
+    // The groups counted: crust, and sand not held in place.
+    enum Kind
+    {
+        crust = 0,
+        sand = 1
+    };
+
+    // Adds this rank's grains' downwind velocities over one step of dt [s] (after the step).
+    void add(const Simulation<D>& sim, double dt)
+    {
+        const auto& p = sim.particles();
+        std::array<double, 2> v{0.0, 0.0};
+        for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
+        {
+            const Kind k = kindOf(p, i);
+            if (k != none)
+            {
+                v[k] += p.velocity[i][0];
+            }
+        }
+        for (int k = 0; k < 2; ++k)
+        {
+            travelSum_[k] += v[k] * dt;
+            lastVelocitySum_[k] = v[k];
+        }
+    }
+
+    // This rank's grains of each kind (count them once, at the start: grains are not created or
+    // destroyed during a run).
+    std::array<double, 2> count(const Simulation<D>& sim) const
+    {
+        std::array<double, 2> n{0.0, 0.0};
+        const auto& p = sim.particles();
+        for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
+        {
+            const Kind k = kindOf(p, i);
+            if (k != none)
+            {
+                n[k] += 1.0;
+            }
+        }
+        return n;
+    }
+
+    // This rank's sums: of velocity times time [m] (divide by the grains of all ranks for the mean
+    // travel) and of the last step's velocities [m/s].
+    double travelSum(Kind k) const { return travelSum_[k]; }
+    double lastVelocitySum(Kind k) const { return lastVelocitySum_[k]; }
+
+private:
+    static constexpr Kind none = static_cast<Kind>(-1);
+    static Kind kindOf(const Particles<D>& p, std::size_t i)
+    {
+        if (p.group[i] == Group::crust)
+        {
+            return crust;
+        }
+        return p.inverseMass[i] > 0.0 ? sand : none;
+    }
+
+    std::array<double, 2> travelSum_{0.0, 0.0};
+    std::array<double, 2> lastVelocitySum_{0.0, 0.0};
+};
+
+} // namespace dem
