@@ -446,3 +446,41 @@ def gust_takeoff(events, rows, png):
     fig.tight_layout()
     fig.savefig(png, dpi=110)
     plt.close(fig)
+
+
+def crust_variants(rows, beside, png):
+    """u*t against CS (at CT 5 D) and against CT (at CS 100 G), one line per variant of the crust
+    studies (crusts.py rows), the paper's free sheet (beside: study rows per study) drawn open;
+    a crust grain's take-off is a filled marker, a sand grain's an open one."""
+    plt = pyplot(png)
+    if plt is None:
+        return
+    fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
+    for ax, study, label in ((axes[0], "strength", "crust strength CS [G] (CT = 5 D)"),
+                             (axes[1], "thickness", "crust thickness CT [D] (CS = 100 G)")):
+        own = [r for r in rows if r["study"] == study]
+        for k, variant in enumerate(sorted({r["variant"] for r in own})):
+            pts = sorted((float(r[study]), r) for r in own if r["variant"] == variant)
+            xs = [x for x, _ in pts]
+            ys = [r["uStarThreshold"] for _, r in pts]
+            color = "C%d" % k
+            ax.plot(xs, ys, "-", color=color, label=variant)
+            for x, r in pts:
+                filled = r["takeoffGrain"] != "sand"
+                ax.errorbar([x], [r["uStarThreshold"]],
+                            yerr=[[r["uStarThreshold"] - r["lower"]],
+                                  [r["upper"] - r["uStarThreshold"]]],
+                            fmt="o", color=color, mfc=color if filled else "white", capsize=2)
+        if beside.get(study):
+            pts = sorted((float(r[study]), float(r["uStarThreshold"])) for r in beside[study])
+            ax.plot([x for x, _ in pts], [y for _, y in pts], "s--", color="0.5", mfc="none",
+                    label="the paper's sheet on a free floor")
+        ax.axhline(1.0, color="k", lw=0.6, ls=":")
+        ax.set_xlabel(label)
+        ax.set_ylabel("threshold friction velocity u*t [m/s]")
+        ax.set_ylim(0, None)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7, title="filled: a crust grain left; open: sand", title_fontsize=7)
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
