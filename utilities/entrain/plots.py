@@ -475,12 +475,14 @@ def crust_variants(rows, beside, png):
             pts = sorted((float(r[study]), float(r["uStarThreshold"])) for r in beside[study])
             ax.plot([x for x, _ in pts], [y for _, y in pts], "s--", color="0.5", mfc="none",
                     label="the paper's sheet on a free floor")
-        ax.axhline(1.0, color="k", lw=0.6, ls=":")
+        ax.axhline(1.0, color="k", lw=0.6, ls=":", label="u* = 1 m/s: about the strongest winds")
         ax.set_xlabel(label)
         ax.set_ylabel("threshold friction velocity u*t [m/s]")
         ax.set_ylim(0, None)
         ax.grid(alpha=0.3)
-    axes[0].legend(fontsize=7, title="filled: a crust grain left; open: sand", title_fontsize=7)
+    for ax in axes:
+        ax.legend(fontsize=7, title="filled: a crust grain left first; open: a sand grain",
+                  title_fontsize=7)
     fig.tight_layout()
     fig.savefig(png, dpi=120)
     plt.close(fig)
