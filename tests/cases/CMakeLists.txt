@@ -51,6 +51,9 @@ endforeach()
 add_test(NAME case.studies.dictionaries
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testStudyCases ${CMAKE_SOURCE_DIR})
 set_tests_properties(case.studies.dictionaries PROPERTIES LABELS case)
+add_test(NAME case.crust.variants COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testCrustVariants ${CMAKE_SOURCE_DIR})
+set_tests_properties(case.crust.variants PROPERTIES LABELS case TIMEOUT 120
+                     ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
 add_test(NAME case.crust.bondBreaks COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testBondBreaks ${CMAKE_SOURCE_DIR})
 set_tests_properties(case.crust.bondBreaks PROPERTIES LABELS case TIMEOUT 600
                      ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}")
