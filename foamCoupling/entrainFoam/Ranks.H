@@ -130,26 +130,19 @@ public:
     std::vector<dem::TakeoffEvent<D>>
     allEvents(const std::vector<dem::TakeoffEvent<D>>& local) const
     {
-        std::vector<dem::TakeoffEvent<D>> all;
-#ifdef ENTRAIN_WITH_MPI
-        if (parts_)
-        {
-            std::vector<double> out;
-            for (const auto& e : local)
+        return gatherRecords(
+            local,
+            [](const dem::TakeoffEvent<D>& e, std::vector<double>& out)
             {
-                out.push_back(e.time);
-                out.push_back(static_cast<double>(e.id));
-                out.push_back(static_cast<double>(e.group));
+                out.insert(out.end(),
+                           {e.time, static_cast<double>(e.id), static_cast<double>(e.group)});
                 for (int a = 0; a < D; ++a)
                 {
-                    out.push_back(e.position[a]);
-                    out.push_back(e.velocity[a]);
+                    out.insert(out.end(), {e.position[a], e.velocity[a]});
                 }
-                out.push_back(e.speed);
-                out.push_back(e.angleDeg);
-            }
-            const std::vector<double> in = parts_->gather(out);
-            for (std::size_t k = 0; k < in.size();)
+                out.insert(out.end(), {e.speed, e.angleDeg});
+            },
+            [](const std::vector<double>& in, std::size_t& k)
             {
                 dem::TakeoffEvent<D> e;
                 e.time = in[k++];
@@ -162,29 +155,18 @@ public:
                 }
                 e.speed = in[k++];
                 e.angleDeg = in[k++];
-                all.push_back(e);
-            }
-        }
-        else
-#endif
-        {
-            all = local;
-        }
-        std::stable_sort(all.begin(), all.end(),
-                         [](const auto& a, const auto& b)
-                         { return a.time < b.time || (a.time == b.time && a.id < b.id); });
-        return all;
+                return e;
+            },
+            [](const auto& a, const auto& b)
+            { return a.time < b.time || (a.time == b.time && a.id < b.id); });
     }
 
     // Every rank's broken bonds on the master, in the order they broke (by time, then ids).
     std::vector<dem::BondBreak<D>> allBondBreaks(const std::vector<dem::BondBreak<D>>& local) const
     {
-        std::vector<dem::BondBreak<D>> all;
-#ifdef ENTRAIN_WITH_MPI
-        if (parts_)
-        {
-            std::vector<double> out;
-            for (const auto& e : local)
+        return gatherRecords(
+            local,
+            [](const dem::BondBreak<D>& e, std::vector<double>& out)
             {
                 out.insert(out.end(), {e.time, static_cast<double>(e.i), static_cast<double>(e.j),
                                        static_cast<double>(e.failure)});
@@ -192,9 +174,8 @@ public:
                 {
                     out.push_back(e.position[a]);
                 }
-            }
-            const std::vector<double> in = parts_->gather(out);
-            for (std::size_t k = 0; k + 4 + D <= in.size();)
+            },
+            [](const std::vector<double>& in, std::size_t& k)
             {
                 dem::BondBreak<D> e;
                 e.time = in[k++];
@@ -205,21 +186,13 @@ public:
                 {
                     e.position[a] = in[k++];
                 }
-                all.push_back(e);
-            }
-        }
-        else
-#endif
-        {
-            all = local;
-        }
-        std::stable_sort(all.begin(), all.end(),
-                         [](const auto& a, const auto& b)
-                         {
-                             return a.time < b.time || (a.time == b.time && a.i < b.i) ||
-                                    (a.time == b.time && a.i == b.i && a.j < b.j);
-                         });
-        return all;
+                return e;
+            },
+            [](const auto& a, const auto& b)
+            {
+                return a.time < b.time || (a.time == b.time && a.i < b.i) ||
+                       (a.time == b.time && a.i == b.i && a.j < b.j);
+            });
     }
 
     // The rank that owns a grain at x (0 in a serial run).
@@ -282,6 +255,39 @@ public:
     }
 
 private:
+    // Every rank's records on the master, sorted by `before` (the serial order): pack appends a
+    // record's numbers to a rank's message, unpack reads one record from the gathered numbers at
+    // k and moves k past it. A serial run sorts its own records.
+    template <class Record, class Pack, class Unpack, class Before>
+    std::vector<Record> gatherRecords(const std::vector<Record>& local, Pack pack, Unpack unpack,
+                                      Before before) const
+    {
+        (void)pack; // (used only with MPI)
+        (void)unpack;
+        std::vector<Record> all;
+#ifdef ENTRAIN_WITH_MPI
+        if (parts_)
+        {
+            std::vector<double> out;
+            for (const Record& r : local)
+            {
+                pack(r, out);
+            }
+            const std::vector<double> in = parts_->gather(out);
+            for (std::size_t k = 0; k < in.size();)
+            {
+                all.push_back(unpack(in, k));
+            }
+        }
+        else
+#endif
+        {
+            all = local;
+        }
+        std::stable_sort(all.begin(), all.end(), before);
+        return all;
+    }
+
     dem::Simulation<D>& sim_;
 #ifdef ENTRAIN_WITH_MPI
     MPI_Comm comm_ = MPI_COMM_NULL;
