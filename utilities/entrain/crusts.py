@@ -17,8 +17,8 @@ import csv
 import sys
 from pathlib import Path
 
-from . import plots
-from .tables import write_csv
+from . import dictionary, plots
+from .tables import markdown_table, write_csv
 
 SLID_D = 0.5  # [d] a crust whose grains travelled this far on average moved as a body
 COLUMNS = ["study", "variant", "strength", "thickness", "uStarThreshold", "lower", "upper",
@@ -61,9 +61,14 @@ def read_rows(path):
 def variant_rows(case, study, diameter):
     """The rows of every variant of one case (case/variants/<name>/postProcessing/study.csv)."""
     out = []
+    other = "thickness" if study == "strength" else "strength"
     for table in sorted(Path(case).glob("variants/*/postProcessing/study.csv")):
         name = table.parent.parent.name
+        props = table.parent.parent / "constant" / "demProperties"
+        fixed = dictionary.lookup(dictionary.read(props), "crust/" + other) if props.is_file() \
+            else None
         for r in read_rows(table):
+            r.setdefault(other, fixed or "")
             grain, travel, sand, what = mechanism(r, diameter)
             out.append(dict(study=study, variant=name, strength=r.get("strength", ""),
                             thickness=r.get("thickness", ""),
@@ -83,12 +88,26 @@ def beside_rows(case, docs_csv):
     return read_rows(path) if path.is_file() else []
 
 
+def markdown(rows):
+    """The table's lines for a README: one row per point, the mechanism in words."""
+    def cell(v, spec="%.3g"):
+        return "–" if v in (None, "") else (spec % v if isinstance(v, float) else str(v))
+    return markdown_table(
+        ["variant", "CS [G]", "CT [D]", "u\\*t [m/s]", "bracket", "bonds broken", "mode",
+         "crust travel [d]", "sand travel [d]", "how it failed"],
+        [[r["variant"], cell(r["strength"]), cell(r["thickness"]),
+          "%.3f" % r["uStarThreshold"], "%.3f–%.3f" % (r["lower"], r["upper"]),
+          cell(r["bondsBroken"]), cell(r["failureMode"]), cell(r["crustTravel_d"]),
+          cell(r["sandTravel_d"]), r["mechanism"]] for r in rows])
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("strength_case")
     ap.add_argument("thickness_case")
     ap.add_argument("out_prefix")
     ap.add_argument("--diameter", type=float, default=200e-6, help="d [m] (200e-6)")
+    ap.add_argument("--markdown", action="store_true", help="also print the table in markdown")
     a = ap.parse_args(argv)
     try:
         rows = (variant_rows(a.strength_case, "strength", a.diameter) +
@@ -107,6 +126,8 @@ def main(argv=None):
     write_csv(out.with_suffix(".csv"), COLUMNS, rows,
               formats=dict(crustTravel_d="%.3g", sandTravel_d="%.3g"))
     plots.crust_variants(rows, beside, out.with_suffix(".png"))
+    if a.markdown:
+        print("\n".join(markdown(rows)))
     print("crustVariants: wrote %s and %s (%d rows)" % (out.with_suffix(".csv"),
                                                         out.with_suffix(".png"), len(rows)))
     return 0
