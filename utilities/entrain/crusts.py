@@ -20,7 +20,7 @@ from pathlib import Path
 from . import dictionary, plots
 from .tables import markdown_table, write_csv
 
-SLID_D = 0.5  # [d] a crust whose grains travelled this far on average moved as a body
+SLID_D = 1.0  # [d] a crust whose grains travelled a grain diameter on average moved as a body
 COLUMNS = ["study", "variant", "strength", "thickness", "uStarThreshold", "lower", "upper",
            "ratioToSand", "bondsBroken", "failureMode", "takeoffGrain", "crustTravel_d",
            "sandTravel_d", "mechanism"]

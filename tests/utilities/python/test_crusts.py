@@ -20,11 +20,11 @@ def test_mechanism_names_the_grain_and_whether_the_crust_moved():
             sandTravelAtThreshold=D), D)
     assert (grain, what) == ("sand", "sand grain from under a crust moving downwind")
     assert abs(travel - 3) < 1e-12 and abs(sand - 1) < 1e-12
-    # half a grain diameter is where a crust counts as having moved
+    # a grain diameter is where a crust counts as having moved
     assert "moving" not in crusts.mechanism(row(crustEntrainedAtThreshold=2,
-                                                crustTravelAtThreshold=0.49 * D), D)[3]
+                                                crustTravelAtThreshold=0.99 * D), D)[3]
     assert "moving" in crusts.mechanism(row(crustEntrainedAtThreshold=2,
-                                            crustTravelAtThreshold=0.5 * D), D)[3]
+                                            crustTravelAtThreshold=1.0 * D), D)[3]
     assert crusts.mechanism(row(crustGrains=0), D)[3] == "sand bed"
     # a table of a solver that did not record the motion: no mechanism claimed
     assert crusts.mechanism(dict(crustGrains="200"), D) == ("", None, None, "")
