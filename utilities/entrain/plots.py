@@ -456,14 +456,24 @@ def crust_variants(rows, beside, png):
     if plt is None:
         return
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
+    colors = {v: "C%d" % k for k, v in enumerate(sorted({r["variant"] for r in rows}))}
     for ax, study, label in ((axes[0], "strength", "crust strength CS [G] (CT = 5 D)"),
                              (axes[1], "thickness", "crust thickness CT [D] (CS = 100 G)")):
-        own = [r for r in rows if r["study"] == study]
-        for k, variant in enumerate(sorted({r["variant"] for r in own})):
-            pts = sorted((float(r[study]), r) for r in own if r["variant"] == variant)
+        # the other study's point on this one's line (CS 100 G, CT 5 D) counts here too
+        fixed = "thickness" if study == "strength" else "strength"
+        at = {"thickness": 5.0, "strength": 100.0}[fixed]
+        own = [r for r in rows if r["study"] == study or
+               (r[fixed] not in ("", None) and float(r[fixed]) == at and
+                r[study] not in ("", None) and float(r[study]) ==
+                {"thickness": 5.0, "strength": 100.0}[study])]
+        for variant in sorted({r["variant"] for r in own}):
+            pts = sorted(((float(r[study]), r) for r in own if r["variant"] == variant),
+                         key=lambda p: p[0])
+            seen = set()
+            pts = [p for p in pts if not (p[0] in seen or seen.add(p[0]))]
             xs = [x for x, _ in pts]
             ys = [r["uStarThreshold"] for _, r in pts]
-            color = "C%d" % k
+            color = colors[variant]
             ax.plot(xs, ys, "-", color=color, label=variant)
             for x, r in pts:
                 filled = r["takeoffGrain"] != "sand"
