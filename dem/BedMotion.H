@@ -26,16 +26,8 @@ public:
     // Adds this rank's grains' downwind velocities over one step of dt [s] (after the step).
     void add(const Simulation<D>& sim, double dt)
     {
-        const auto& p = sim.particles();
-        std::array<double, 2> v{0.0, 0.0};
-        for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
-        {
-            const Kind k = kindOf(p, i);
-            if (k != none)
-            {
-                v[k] += p.velocity[i][0];
-            }
-        }
+        const std::array<double, 2> v =
+            sumOver(sim, [&](std::size_t i) { return sim.particles().velocity[i][0]; });
         for (int k = 0; k < 2; ++k)
         {
             travelSum_[k] += v[k] * dt;
@@ -43,21 +35,11 @@ public:
         }
     }
 
-    // This rank's grains of each kind (count them once, at the start: grains are not created or
-    // destroyed during a run).
+    // This rank's grains of each kind now (the kinds' totals over the ranks do not change during
+    // a run: grains are neither made nor removed, held ones stay held).
     std::array<double, 2> count(const Simulation<D>& sim) const
     {
-        std::array<double, 2> n{0.0, 0.0};
-        const auto& p = sim.particles();
-        for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
-        {
-            const Kind k = kindOf(p, i);
-            if (k != none)
-            {
-                n[k] += 1.0;
-            }
-        }
-        return n;
+        return sumOver(sim, [](std::size_t) { return 1.0; });
     }
 
     // This rank's sums: of velocity times time [m] (divide by the grains of all ranks for the mean
@@ -66,14 +48,24 @@ public:
     double lastVelocitySum(Kind k) const { return lastVelocitySum_[k]; }
 
 private:
-    static constexpr Kind none = static_cast<Kind>(-1);
-    static Kind kindOf(const Particles<D>& p, std::size_t i)
+    // The sums of value(i) over this rank's grains of each kind (crust; sand not held).
+    template <class Value>
+    static std::array<double, 2> sumOver(const Simulation<D>& sim, const Value& value)
     {
-        if (p.group[i] == Group::crust)
+        const auto& p = sim.particles();
+        std::array<double, 2> sum{0.0, 0.0};
+        for (std::size_t i = 0; i < sim.ownedGrains(); ++i)
         {
-            return crust;
+            if (p.group[i] == Group::crust)
+            {
+                sum[crust] += value(i);
+            }
+            else if (p.inverseMass[i] > 0.0)
+            {
+                sum[sand] += value(i);
+            }
         }
-        return p.inverseMass[i] > 0.0 ? sand : none;
+        return sum;
     }
 
     std::array<double, 2> travelSum_{0.0, 0.0};
