@@ -9,6 +9,7 @@ option(ENTRAIN_WITH_OPENFOAM "Build foamCoupling (entrainFoam) against OpenFOAM 
 option(ENTRAIN_WITH_MPI "Build libdem with MPI domain decomposition" ON)
 option(ENTRAIN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ENTRAIN_WARNINGS_AS_ERRORS "Treat warnings in our own code as errors" ON)
+option(ENTRAIN_NATIVE_ARCH "Compile for the instruction set of the building machine (-march=native)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

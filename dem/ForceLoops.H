@@ -5,6 +5,7 @@
 // springs, the sleeping grains and the broken bonds. Included by the engine's sources only.
 #pragma once
 
+#include "PlainVec.H"
 #include "Simulation.H"
 
 #include <cmath>
@@ -123,6 +124,228 @@ void Simulation<D>::pairForces(const Law& law, double historyDt)
     if constexpr (Ledger)
     {
         ledger_.contacts += dissipated;
+    }
+}
+
+// The common case (no sleeping grains, no energy ledger): the pairs in blocks that fit the
+// core's cache, each in three passes, so that the law runs on contiguous columns of plain doubles
+// (PlainVec.H) that the compiler turns into SIMD lanes of contacts:
+//   gather   for each pair, from its grains, the centre-to-centre vector; a pair in contact joins
+//            the block's contacts with its relative velocity, arm-weighted spin, reach and spring
+//            (a pair out of contact forgets its spring);
+//   law      the contact law on every contact of the block at once, with no dependence between
+//            contacts: it reads and writes the columns only (no index, no gather);
+//   scatter  the contacts' forces and moments added to their grains, and the springs back into
+//            the list, in the order of pairForces (a row's sum is added to its grain when the
+//            row ends), so the two give the same bits (tests/dem/TestFlatKernel.C).
+template <int D>
+template <class Law>
+void Simulation<D>::pairForcesFlat(const Law& law, double historyDt)
+{
+    static_assert(sizeof(VecD) == D * sizeof(double), "grain vectors are D packed doubles");
+    using PV = PlainVec<D>;
+    using PS = PlainSpace<D>;
+    constexpr int S = PS::spinSize;
+    static_assert(sizeof(SpinD) == S * sizeof(double), "spins are packed doubles");
+    auto& p = particles_;
+    auto& list = list_;
+    const int pairs = static_cast<int>(list.pairs());
+    // The columns of a block: distance (D), relative velocity (D), arm spin (S), reach, the pair's
+    // sqrt(m_eff), spring (D, in and out), force (D), n x ft (S); 256 contacts of them (3D: 41 kB)
+    // stay in the cache.
+    constexpr int block = 256;
+    // Columns a little longer than the block: at 2 kB apart, loads and stores of the same contact
+    // in different columns would alias in the core's 4 kB store-forwarding check.
+    constexpr int stride = block + 8;
+    enum : int
+    {
+        cD = 0,
+        cV = cD + D,
+        cW = cV + D,
+        cReach = cW + S,
+        cMass = cReach + 1,
+        cSpring = cMass + 1,
+        cForce = cSpring + D,
+        cMoment = cForce + D,
+        columns = cMoment + S
+    };
+    pairColumns_.resize(static_cast<std::size_t>(stride) * columns);
+    contactPairs_.resize(block);
+    double* __restrict col = pairColumns_.data();
+    int* contact = contactPairs_.data();
+
+    const double* x = reinterpret_cast<const double*>(p.position.data());
+    const double* v = reinterpret_cast<const double*>(p.velocity.data());
+    const double* w = reinterpret_cast<const double*>(p.angularVelocity.data());
+    const double* r = p.radius.data();
+    const double* shift = reinterpret_cast<const double*>(list.shift.data());
+    const std::uint8_t* image = list.image.data();
+    const int* row = list.row.data();
+    const int* partner = list.partner.data();
+    const double* sqrtMass = list.sqrtEffectiveMass.data();
+    double* shear = reinterpret_cast<double*>(list.shear.data());
+    double* f = reinterpret_cast<double*>(p.force.data());
+    double* t = reinterpret_cast<double*>(p.torque.data());
+    // A copy of the law, so that the loop's stores cannot alias its coefficients (with a
+    // reference the compiler does not vectorise the loop).
+    const Law lanes = law;
+    const double dt = historyDt;
+
+    // The row being summed (scatter): its grain and its force and moment so far.
+    int rowGrain = -1;
+    double fi[D] = {}, ti[S] = {};
+
+    for (int first = 0; first < pairs; first += block)
+    {
+        const int last = std::min(first + block, pairs);
+        // gather
+        int contacts = 0;
+        for (int k = first; k < last; ++k)
+        {
+            const int i = row[k], j = partner[k];
+            const double* sh = shift + D * image[k];
+            double d[D];
+            for (int a = 0; a < D; ++a)
+            {
+                d[a] = x[D * i + a] - x[D * j + a] - sh[a];
+            }
+            double d2 = d[0] * d[0];
+            for (int a = 1; a < D; ++a)
+            {
+                d2 += d[a] * d[a];
+            }
+            const double reach = r[i] + r[j];
+            double* spring = shear + D * k;
+            if (d2 >= reach * reach)
+            {
+                for (int a = 0; a < D; ++a)
+                {
+                    spring[a] = 0.0; // an open contact forgets its spring
+                }
+                continue;
+            }
+            const int b = contacts++;
+            contact[b] = k;
+            for (int a = 0; a < D; ++a)
+            {
+                col[(cD + a) * stride + b] = d[a];
+                col[(cV + a) * stride + b] = v[D * i + a] - v[D * j + a];
+                col[(cSpring + a) * stride + b] = spring[a];
+            }
+            for (int a = 0; a < S; ++a)
+            {
+                col[(cW + a) * stride + b] = r[i] * w[S * i + a] + r[j] * w[S * j + a];
+            }
+            col[cReach * stride + b] = reach;
+            col[cMass * stride + b] = sqrtMass[k];
+        }
+
+        // law
+        const auto load = [col](int c, int b)
+        {
+            PV u;
+            for (int a = 0; a < D; ++a)
+            {
+                u.c[a] = col[(c + a) * stride + b];
+            }
+            return u;
+        };
+#pragma GCC ivdep
+        for (int b = 0; b < contacts; ++b)
+        {
+            const PV d = load(cD, b);
+            const double d2 = d.squaredNorm();
+            const double inverseDistance = 1.0 / std::sqrt(d2);
+            const PV nrm = d * inverseDistance; // from j to i
+            const double overlap = col[cReach * stride + b] - d2 * inverseDistance;
+            typename PS::Spin arm;
+            if constexpr (D == 3)
+            {
+                arm = load(cW, b);
+            }
+            else
+            {
+                arm = col[cW * stride + b];
+            }
+            const PV vRel = load(cV, b) - PS::spinCross(arm, nrm);
+            const double vn = vRel.dot(nrm);
+            const PV vt = vRel - vn * nrm;
+            PV spring = load(cSpring, b);
+            PV ft;
+            const double fn =
+                lanes.force(overlap, col[cMass * stride + b], -vn, nrm, vt, spring, dt, ft);
+            const PV fc = fn * nrm + ft;
+            const auto nxf = PS::cross(nrm, ft);
+            for (int a = 0; a < D; ++a)
+            {
+                col[(cSpring + a) * stride + b] = spring.c[a];
+                col[(cForce + a) * stride + b] = fc.c[a];
+            }
+            if constexpr (D == 3)
+            {
+                for (int a = 0; a < S; ++a)
+                {
+                    col[(cMoment + a) * stride + b] = nxf.c[a];
+                }
+            }
+            else
+            {
+                col[cMoment * stride + b] = nxf;
+            }
+        }
+
+        // scatter (component by component on plain doubles: the row's sums stay in registers)
+        for (int b = 0; b < contacts; ++b)
+        {
+            const int k = contact[b], i = row[k], j = partner[k];
+            if (i != rowGrain)
+            {
+                if (rowGrain >= 0)
+                {
+                    for (int a = 0; a < D; ++a)
+                    {
+                        f[D * rowGrain + a] += fi[a];
+                    }
+                    for (int a = 0; a < S; ++a)
+                    {
+                        t[S * rowGrain + a] += ti[a];
+                    }
+                }
+                rowGrain = i;
+                for (int a = 0; a < D; ++a)
+                {
+                    fi[a] = 0.0;
+                }
+                for (int a = 0; a < S; ++a)
+                {
+                    ti[a] = 0.0;
+                }
+            }
+            for (int a = 0; a < D; ++a)
+            {
+                const double fc = col[(cForce + a) * stride + b];
+                shear[D * k + a] = col[(cSpring + a) * stride + b];
+                fi[a] += fc;
+                f[D * j + a] -= fc;
+            }
+            for (int a = 0; a < S; ++a)
+            {
+                const double nxf = col[(cMoment + a) * stride + b];
+                ti[a] -= r[i] * nxf;
+                t[S * j + a] -= r[j] * nxf;
+            }
+        }
+    }
+    if (rowGrain >= 0)
+    {
+        for (int a = 0; a < D; ++a)
+        {
+            f[D * rowGrain + a] += fi[a];
+        }
+        for (int a = 0; a < S; ++a)
+        {
+            t[S * rowGrain + a] += ti[a];
+        }
     }
 }
 

@@ -159,6 +159,7 @@ template <int D> void NeighbourList<D>::build(const Particles<D>& p, const Box<D
     oldShear_.swap(shear);
     offset.assign(n + 1, 0);
     partner.clear();
+    row.clear();
     image.clear();
     shear.clear();
     sqrtEffectiveMass.clear();
@@ -215,6 +216,7 @@ template <int D> void NeighbourList<D>::build(const Particles<D>& p, const Box<D
                 if (d.squaredNorm() < reach * reach)
                 {
                     partner.push_back(j);
+                    row.push_back(i);
                     image.push_back(static_cast<std::uint8_t>(code));
                     bool flipped = false;
                     const VecD* old = oldHistory(i, j, flipped);
@@ -244,7 +246,7 @@ template <int D> void NeighbourList<D>::permute(const std::vector<std::size_t>& 
         newIndex[order[k]] = static_cast<int>(k);
     }
     std::vector<int> newOffset(order.size() + 1, 0);
-    std::vector<int> newPartner;
+    std::vector<int> newPartner, newRow;
     std::vector<std::uint8_t> newImage;
     std::vector<VecD> newShear;
     std::vector<double> newMass;
@@ -261,6 +263,7 @@ template <int D> void NeighbourList<D>::permute(const std::vector<std::size_t>& 
             if (newIndex[partner[e]] >= 0)
             {
                 newPartner.push_back(newIndex[partner[e]]);
+                newRow.push_back(static_cast<int>(k));
                 newImage.push_back(image[e]);
                 newShear.push_back(shear[e]);
                 newMass.push_back(sqrtEffectiveMass[e]);
@@ -270,6 +273,7 @@ template <int D> void NeighbourList<D>::permute(const std::vector<std::size_t>& 
     }
     offset.swap(newOffset);
     partner.swap(newPartner);
+    row.swap(newRow);
     image.swap(newImage);
     shear.swap(newShear);
     sqrtEffectiveMass.swap(newMass);

@@ -21,6 +21,7 @@ public:
     // Rows: pairs of grain i are entries offset[i] .. offset[i+1]-1.
     std::vector<int> offset;
     std::vector<int> partner;
+    std::vector<int> row; // the row (grain i) of each pair, for loops over the pairs alone
     // The pair vector is x_i - (x_partner + shift[image]).
     std::vector<std::uint8_t> image;
     std::vector<VecD> shear; // [m] tangential spring of the pair, zero when not touching
@@ -63,6 +64,7 @@ public:
     {
         offset.clear();
         partner.clear();
+        row.clear();
         image.clear();
         shear.clear();
         sqrtEffectiveMass.clear();
@@ -82,6 +84,7 @@ public:
                 if (keep(i, partner[k]))
                 {
                     partner[kept] = partner[k];
+                    row[kept] = i;
                     image[kept] = image[k];
                     shear[kept] = shear[k];
                     sqrtEffectiveMass[kept] = sqrtEffectiveMass[k];
@@ -92,6 +95,7 @@ public:
             offset[i + 1] = kept;
         }
         partner.resize(kept);
+        row.resize(kept);
         image.resize(kept);
         shear.resize(kept);
         sqrtEffectiveMass.resize(kept);

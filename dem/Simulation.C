@@ -4,6 +4,7 @@
 #include "Error.H"
 #include "ForceLoops.H"
 #include "Integrator.H"
+#include "SpatialOrder.H"
 
 #include <algorithm>
 #include <cmath>
@@ -33,6 +34,13 @@ Simulation<D>::Simulation(const Box<D>& box, const ContactModel& contact,
     if (settings_.sleeping.enabled)
     {
         settings_.sleeping.validate();
+    }
+    requireInRange("numerics/sortInterval", settings_.sortInterval, 0, 1e9);
+    if (settings_.sortInterval > 0 && settings_.sleeping.enabled)
+    {
+        throw InputError("numerics/sortInterval",
+                         "the spatial sort renumbers the grains, which sleeping grains do not "
+                         "follow; set numerics/sortInterval 0 or switch numerics/sleeping off");
     }
     for (int a = 0; a < D; ++a)
     {
@@ -99,6 +107,37 @@ template <int D> void Simulation<D>::removeGrains(const std::vector<bool>& remov
     wakeAll();
 }
 
+template <int D> void Simulation<D>::sortGrains()
+{
+    auto& p = particles_;
+    double largest = 0.0;
+    for (double r : p.radius)
+    {
+        largest = std::max(largest, r);
+    }
+    if (p.size() < 2 || !(largest > 0.0))
+    {
+        return;
+    }
+    // Cells of a diameter: a grain's partners lie in its cell and the next ones. The supply
+    // grains stay last, in their order (SupplyIds::firstIndex).
+    const std::vector<std::size_t> order =
+        spatialOrder::mortonOrder<D>(p.position, SupplyIds::firstIndex(p.id), 2.0 * largest);
+    list_.permute(order); // the springs go with their pairs, found again by the build
+    forEachGrainField([&](auto& values, const GrainField&) { reorder(values, order); });
+    std::vector<int> newIndex(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+        newIndex[order[k]] = static_cast<int>(k);
+    }
+    for (auto& b : bonds_)
+    {
+        b.i = newIndex[b.i];
+        b.j = newIndex[b.j];
+    }
+    ++renumberings_;
+}
+
 template <int D> void Simulation<D>::setStiffnessScale(double scale)
 {
     requirePositive("numerics/stiffnessScale", scale);
@@ -134,6 +173,12 @@ template <int D> void Simulation<D>::fixGrain(std::size_t i)
 
 template <int D> void Simulation<D>::setExchange(GhostExchange<D>* exchange)
 {
+    if (exchange && settings_.sortInterval > 0)
+    {
+        throw InputError("numerics/sortInterval",
+                         "the spatial sort does not work with a domain decomposition over MPI "
+                         "ranks; set numerics/sortInterval 0 or run on one rank");
+    }
     if (exchange && settings_.sleeping.enabled)
     {
         throw InputError("numerics/sleeping",
@@ -151,6 +196,12 @@ template <int D> void Simulation<D>::setSleeping(const SleepSettings& sleeping)
     if (sleeping.enabled)
     {
         sleeping.validate();
+        if (settings_.sortInterval > 0)
+        {
+            throw InputError("numerics/sleeping",
+                             "sleeping grains do not follow the spatial sort's renumbering; set "
+                             "numerics/sortInterval 0 to use them");
+        }
         if (exchange_)
         {
             throw InputError("numerics/sleeping",
@@ -384,6 +435,11 @@ template <int D> void Simulation<D>::rebuild()
     {
         exchange_->redistribute(*this);
     }
+    else if (settings_.sortInterval > 0 && rebuilds_ % settings_.sortInterval == 0)
+    {
+        sortGrains();
+    }
+    ++rebuilds_;
     list_.build(p, box_, skin_);
     if (exchange_)
     {
@@ -521,7 +577,7 @@ template <int D> void Simulation<D>::computeForces(bool advanceHistory)
             {
                 using Law = std::decay_t<decltype(law)>;
                 ledgerOn_ ? pairForces<Law, false, true>(law, historyDt)
-                          : pairForces<Law, false, false>(law, historyDt);
+                          : pairForcesFlat(law, historyDt);
             });
     }
     contact_.visit([&](const auto& law) { wallForces(law, historyDt); });

@@ -54,6 +54,11 @@ template <int D> struct EngineSettings
     double stiffnessScale = 1.0;    // [-] multiplies kn and ks
     double skin = 0.0;              // [m] Verlet skin; 0 means 0.1 of the smallest diameter
     SleepSettings sleeping;         // off by default
+    // [list rebuilds] the grains are re-sorted along a space-filling curve (SpatialOrder.H) at
+    // every sortInterval-th rebuild, their springs and bonds with them; 0: never (the default).
+    // Renumbers the grains (renumberings() counts it): not with sleeping grains, a decomposition
+    // over ranks, or code that keeps grain indices from one step to the next.
+    int sortInterval = 0;
 
     static Vec<D> gravityDown()
     {
@@ -272,6 +277,8 @@ public:
 
     double time() const { return time_; }
     long steps() const { return steps_; }
+    // How often the grains were renumbered by the spatial sort (EngineSettings::sortInterval).
+    long renumberings() const { return renumberings_; }
     double skin() const { return skin_; }
     // [N/m] the contact law's stiffnesses after the stiffness scale
     double normalStiffness() const { return contact_.normalStiffness(); }
@@ -337,6 +344,8 @@ private:
     Particles<D> particles_;
     NeighbourList<D> list_;
     std::vector<VecD> positionAtBuild_;
+    std::vector<double> pairColumns_; // the flat pair kernel's columns (ForceLoops.H)
+    std::vector<int> contactPairs_;   // and the pairs of its block's contacts
     std::vector<VecD> wallShear_[2];  // tangential springs with the bottom [0] and top [1] walls
     std::vector<int> wallCandidates_; // grains within a skin of a wall at the last rebuild
     std::vector<ForceHook> hooks_;
@@ -351,6 +360,7 @@ private:
     double dt_ = 0.0;
     double time_ = 0.0;
     long steps_ = 0;
+    long rebuilds_ = 0, renumberings_ = 0;
     bool forcesValid_ = false;
     bool rebuildDue_ = false; // the neighbour list is not of the current grains
     bool timeStepChecked_ = false;
@@ -381,12 +391,16 @@ private:
     std::vector<int> fellAsleep_; // in the last step
 
     void rebuild();
+    // Renumbers the grains along the space-filling curve (EngineSettings::sortInterval).
+    void sortGrains();
     // advanceHistory = false evaluates the forces of the current state without adding the step's
     // increments to the springs and bonds (the first evaluation, after a change of the grains).
     void computeForces(bool advanceHistory = true);
     // The force loops, one instance per law: the engine dispatches once per loop (visit).
     template <class Law, bool Sleeping, bool Ledger>
     void pairForces(const Law& law, double historyDt);
+    // The same without sleeping grains or the ledger, vectorised over the pairs (ForceLoops.H).
+    template <class Law> void pairForcesFlat(const Law& law, double historyDt);
     template <class Law> void wallForces(const Law& law, double historyDt);
     template <class Law> void bondForces(const Law& law, double historyDt);
     // The force and torque of grain i's contact with a wall at the given velocity and spin.

@@ -18,6 +18,8 @@ add_executable(demTests
   TestBombardment.C
   TestSplash.C
   TestLedger.C
+  TestFlatKernel.C
+  TestSpatialOrder.C
 )
 target_link_libraries(demTests PRIVATE dem GTest::gtest_main)
 target_compile_options(demTests PRIVATE ${ENTRAIN_CXX_WARNINGS})

@@ -10,11 +10,13 @@
 #include "Simulation.H"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <random>
 #include <sstream>
 #include <string>
 
@@ -26,6 +28,7 @@ void usage()
     std::cerr << "usage: demSettle --input FILE --steps N --dt DT [--kn KN] [--kt KT]\n"
                  "                 [--damping BETA] [--friction MU] [--skin SKIN]\n"
                  "                 [--warmup W] [--windows R] [--sleeping 0|1]\n"
+                 "                 [--shuffle SEED] [--sort-interval N]\n"
                  "                 [--wind USTAR --zero-plane Y0\n"
                  "                  --roughness Z0 [--exposure-interval N]]\n"
                  "       demSettle --make-bed FILE --dim 2|3 --length L --grains N [--seed S]\n"
@@ -42,6 +45,8 @@ struct Options
     long steps = 0, warmup = 0, windows = 1;
     double dt = 0.0, kn = 2e6, kt = 2e6, damping = 0.2, friction = 0.3, skin = 0.0;
     bool sleeping = false;
+    long shuffle = 0;     // the grains added in a random order (this seed); 0: in the file's
+    int sortInterval = 0; // EngineSettings::sortInterval: spatial sort every N list rebuilds
     double uStar = 0.0, zeroPlane = 0.0, roughness = 0.0; // [m/s], [m], [m]; uStar 0: no wind
     int exposureInterval = 10;
     // --make-bed
@@ -98,6 +103,10 @@ Options parse(int argc, char** argv)
     whole("--warmup", o.warmup);
     whole("--windows", o.windows);
     o.sleeping = kv.count("--sleeping") && kv["--sleeping"] != "0";
+    whole("--shuffle", o.shuffle);
+    long sortInterval = 0;
+    whole("--sort-interval", sortInterval);
+    o.sortInterval = static_cast<int>(sortInterval);
     num("--wind", o.uStar);
     num("--zero-plane", o.zeroPlane);
     num("--roughness", o.roughness);
@@ -145,9 +154,17 @@ template <int D> int run(const Options& o, std::istringstream& in, const double 
     }
     dem::EngineSettings<D> settings;
     settings.skin = o.skin;
+    settings.sortInterval = o.sortInterval;
+    if (o.sortInterval > 0 && o.uStar > 0.0)
+    {
+        std::cerr << "demSettle: --sort-interval renumbers the grains, which the wind's exposure "
+                     "map (kept by grain index between updates) does not follow\n";
+        return 1;
+    }
     dem::Simulation<D> sim(box, c, settings);
     long n = 0;
     in >> n;
+    std::vector<std::array<double, 5>> grains(static_cast<std::size_t>(std::max(n, 0L)));
     for (long i = 0; i < n; ++i)
     {
         double x[3], d, rho;
@@ -158,12 +175,21 @@ template <int D> int run(const Options& o, std::istringstream& in, const double 
                       << " grains\n";
             return 1;
         }
+        grains[i] = {x[0], x[1], x[2], d, rho};
+    }
+    if (o.shuffle > 0) // memory order unrelated to space: what a bed of grains placed at random has
+    {
+        std::mt19937_64 random(static_cast<std::uint64_t>(o.shuffle));
+        std::shuffle(grains.begin(), grains.end(), random);
+    }
+    for (const auto& g : grains)
+    {
         dem::Vec<D> pos;
         for (int a = 0; a < D; ++a)
         {
-            pos[a] = x[a];
+            pos[a] = g[a];
         }
-        sim.addGrain(pos, 0.5 * d, rho);
+        sim.addGrain(pos, 0.5 * g[3], g[4]);
     }
     sim.setTimeStep(o.dt);
     if (o.sleeping)
@@ -212,7 +238,7 @@ template <int D> int run(const Options& o, std::istringstream& in, const double 
     }
     std::cout << "grains=" << n << " steps=" << o.steps << " warmup=" << o.warmup << " dt=" << o.dt
               << " listBuilds=" << sim.neighbours().builds() << " contacts=" << sim.contacts()
-              << "\n";
+              << " renumberings=" << sim.renumberings() << "\n";
     std::cout << "meanHeight=" << meanHeight << " kineticEnergy=" << sim.energy().kinetic()
               << " maxSpeed=" << sim.maxSpeed() << " highestBottom=" << highestBottom << "\n";
     if (o.uStar > 0.0)
