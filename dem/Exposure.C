@@ -22,6 +22,101 @@ template <int D> ExposureMap<D>::ExposureMap(const Box<D>& box, double columnWid
     owner_.resize(topHeight_.size());
     stillTop_.assign(topHeight_.size(), -HUGE_VAL); // no still grain until computeStill
     stillOwner_.assign(topHeight_.size(), -1);
+    for (int a = 0; a < 2; ++a)
+    {
+        blocks_[a] = (columns_[a] + blockColumns - 1) / blockColumns;
+    }
+    blockLowest_.resize(blocks_[0] * blocks_[1]);
+}
+
+template <int D> void ExposureMap<D>::findBlockLowest()
+{
+    std::fill(blockLowest_.begin(), blockLowest_.end(), HUGE_VAL);
+    for (int kz = 0; kz < columns_[1]; ++kz)
+    {
+        const double* row = topHeight_.data() + columns_[0] * kz;
+        double* lowest = blockLowest_.data() + blocks_[0] * (kz / blockColumns);
+        for (int kx = 0; kx < columns_[0]; ++kx)
+        {
+            double& b = lowest[kx / blockColumns];
+            b = std::min(b, row[kx]);
+        }
+    }
+}
+
+template <int D>
+bool ExposureMap<D>::belowBlocks(const int (&lo)[2], const int (&hi)[2], double highest) const
+{
+    // the blocks of the columns lo .. hi, wrapped: at most two ranges along each axis
+    auto wrapped = [](int k, int n) { return ((k % n) + n) % n; };
+    for (int kz = lo[1]; kz <= hi[1];)
+    {
+        const int wz = wrapped(kz, columns_[1]);
+        const int bz = wz / blockColumns;
+        const double* lowest = blockLowest_.data() + blocks_[0] * bz;
+        for (int kx = lo[0]; kx <= hi[0];)
+        {
+            const int wx = wrapped(kx, columns_[0]);
+            const int bx = wx / blockColumns;
+            if (!(lowest[bx] > highest))
+            {
+                return false;
+            }
+            kx +=
+                std::min(blockColumns, columns_[0] - bx * blockColumns) - (wx - bx * blockColumns);
+        }
+        kz += std::min(blockColumns, columns_[1] - bz * blockColumns) - (wz - bz * blockColumns);
+    }
+    return true;
+}
+
+template <int D>
+void ExposureMap<D>::span(const Particles<D>& p, std::size_t i, int (&lo)[2], int (&hi)[2]) const
+{
+    const double cz = D == 3 ? box_.length[2] / columns_[1] : 1.0;
+    const double r = p.radius[i];
+    const double x = p.position[i][0];
+    const double z = D == 3 ? p.position[i][spanwiseAxis] : 0.0;
+    lo[0] = static_cast<int>(std::floor((x - r) / width_ - 0.5)) + 1;
+    hi[0] = static_cast<int>(std::floor((x + r) / width_ - 0.5));
+    lo[1] = D == 3 ? static_cast<int>(std::floor((z - r) / cz - 0.5)) + 1 : 0;
+    hi[1] = D == 3 ? static_cast<int>(std::floor((z + r) / cz - 0.5)) : 0;
+}
+
+template <int D>
+bool ExposureMap<D>::hidden(const Particles<D>& p, std::size_t i, const int (&lo)[2],
+                            const int (&hi)[2], double highest) const
+{
+    const double cz = D == 3 ? box_.length[2] / columns_[1] : 1.0;
+    const double r = p.radius[i];
+    const double x = p.position[i][0];
+    const double z = D == 3 ? p.position[i][spanwiseAxis] : 0.0;
+    for (int kz = lo[1]; kz <= hi[1]; ++kz)
+    {
+        const double dz = D == 3 ? (kz + 0.5) * cz - z : 0.0;
+        const double chord2 = r * r - dz * dz;
+        if (chord2 <= 0.0)
+        {
+            continue; // no column of this row inside the plan (add's h2 <= chord2)
+        }
+        // the row's columns inside the plan, and one more on each side against rounding
+        const double half = std::sqrt(chord2);
+        const int first = std::max(lo[0], static_cast<int>(std::floor((x - half) / width_ - 0.5)));
+        const int last =
+            std::min(hi[0], static_cast<int>(std::floor((x + half) / width_ - 0.5)) + 1);
+        const int wz = ((kz % columns_[1]) + columns_[1]) % columns_[1];
+        const double* row = topHeight_.data() + columns_[0] * wz;
+        int c = ((first % columns_[0]) + columns_[0]) % columns_[0];
+        for (int kx = first; kx <= last; ++kx)
+        {
+            if (!(row[c] > highest))
+            {
+                return false;
+            }
+            c = c + 1 == columns_[0] ? 0 : c + 1;
+        }
+    }
+    return true;
 }
 
 template <int D> void ExposureMap<D>::add(const Particles<D>& p, std::size_t i)
@@ -36,10 +131,9 @@ template <int D> void ExposureMap<D>::add(const Particles<D>& p, std::size_t i)
     const double x = p.position[i][0];
     const double y = p.position[i][verticalAxis];
     const double z = D == 3 ? p.position[i][spanwiseAxis] : 0.0;
-    const int x0 = static_cast<int>(std::floor((x - r) / width_ - 0.5)) + 1;
-    const int x1 = static_cast<int>(std::floor((x + r) / width_ - 0.5));
-    const int z0 = D == 3 ? static_cast<int>(std::floor((z - r) / cz - 0.5)) + 1 : 0;
-    const int z1 = D == 3 ? static_cast<int>(std::floor((z + r) / cz - 0.5)) : 0;
+    int lo[2], hi[2];
+    span(p, i, lo, hi);
+    const int x0 = lo[0], x1 = hi[0], z0 = lo[1], z1 = hi[1];
     for (int kz = z0; kz <= z1; ++kz)
     {
         const double dz = D == 3 ? (kz + 0.5) * cz - z : 0.0;
@@ -94,9 +188,46 @@ template <int D> void ExposureMap<D>::clear(std::size_t grains)
 template <int D> void ExposureMap<D>::compute(const Particles<D>& p, std::vector<double>& fraction)
 {
     clear(p.size());
+    // Highest possible tops first, so that most buried grains find their columns topped already
+    // and are left out (hidden): they would own none. The map does not depend on the order (each
+    // column goes to the highest top, of equal tops to the lower index), so it is the map of
+    // every grain, to the bit; y + sqrt(r r) bounds add()'s tops, whose rounding is monotonic.
+    order_.clear();
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        add(p, i);
+        if (!(i < p.entrained.size() && p.entrained[i] == Flight::airborne))
+        {
+            const double r = p.radius[i];
+            order_.emplace_back(-(p.position[i][verticalAxis] + std::sqrt(r * r)),
+                                static_cast<int>(i));
+        }
+    }
+    std::sort(order_.begin(), order_.end());
+    buried_.assign(p.size(), 0);
+    const double plan = box_.length[0] * (D == 3 ? box_.length[2] : 1.0);
+    double covered = 0.0; // [m^2 in 3D, m in 2D] the plans of the grains passed
+    bool blocksKnown = false;
+    int lo[2], hi[2];
+    for (const auto& [minusHighest, i] : order_)
+    {
+        const std::size_t g = static_cast<std::size_t>(i);
+        span(p, g, lo, hi);
+        if (!blocksKnown && covered > 2.0 * plan)
+        {
+            findBlockLowest();
+            blocksKnown = true;
+        }
+        const double r = p.radius[g];
+        covered += D == 3 ? M_PI * r * r : 2.0 * r;
+        if ((blocksKnown && belowBlocks(lo, hi, -minusHighest)) ||
+            hidden(p, g, lo, hi, -minusHighest))
+        {
+            buried_[g] = 1;
+        }
+        else
+        {
+            add(p, g);
+        }
     }
     fractions(p.size(), fraction);
 }

@@ -9,7 +9,9 @@
 #include "Box.H"
 #include "Particles.H"
 
+#include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace dem
@@ -37,6 +39,11 @@ public:
 
     // After compute: the grain owning each column (-1 where no grain lies under the column).
     const std::vector<int>& owners() const { return owner_; }
+    // After compute: how many grains it found buried, and so did not put into the map.
+    std::size_t buriedGrains() const
+    {
+        return static_cast<std::size_t>(std::count(buried_.begin(), buried_.end(), 1));
+    }
 
 private:
     Box<D> box_;
@@ -48,11 +55,28 @@ private:
     // computeStill: the map of the still grains alone
     std::vector<double> stillTop_;
     std::vector<int> stillOwner_;
+    // compute: the grains in the map, highest top first, and which of them were left out
+    std::vector<std::pair<double, int>> order_;
+    std::vector<std::uint8_t> buried_;
+    // and, once the grains added cover the plan twice over, the lowest top of each block of
+    // blockColumns x blockColumns columns: a grain below all the blocks it reaches is hidden
+    // (the tops only rise), without a look at its columns.
+    static constexpr int blockColumns = 4;
+    int blocks_[2] = {1, 1};
+    std::vector<double> blockLowest_;
+    void findBlockLowest();
+    bool belowBlocks(const int (&lo)[2], const int (&hi)[2], double highest) const;
 
     void clear(std::size_t grains); // an empty map, no column counted
     // Puts grain i into the map (top heights and owners), counting its columns.
     void add(const Particles<D>& p, std::size_t i);
     void fractions(std::size_t grains, std::vector<double>& fraction) const;
+    // The columns of grain i's plan (unwrapped: they may lie across a periodic side).
+    void span(const Particles<D>& p, std::size_t i, int (&lo)[2], int (&hi)[2]) const;
+    // True when every column of grain i's plan already has a top above `highest`, the highest
+    // top the grain can have: it would own none of them, whatever is added after it.
+    bool hidden(const Particles<D>& p, std::size_t i, const int (&lo)[2], const int (&hi)[2],
+                double highest) const;
 };
 
 } // namespace dem

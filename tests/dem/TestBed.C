@@ -765,6 +765,44 @@ TYPED_TEST(ExposureTest, MapOfStillGrainsWithTheMovingOnesAddedIsTheWholeMap)
     }
 }
 
+TYPED_TEST(ExposureTest, LeavingOutTheBuriedGrainsChangesNothing)
+{
+    // compute leaves out the grains it finds buried (ExposureMap::findBuried); the map of every
+    // grain (computeStill of all, computeOver of none) must be the same to the bit, on a deep
+    // random heap across the periodic sides, with a plan whose columns do not fill whole blocks.
+    constexpr int D = TypeParam::value;
+    const double w = 11.3 * diameter;
+    Particles<D> p;
+    unsigned state = 271u;
+    auto uniform = [&state]
+    {
+        state = state * 1664525u + 1013904223u;
+        return (state >> 8) / double(1u << 24);
+    };
+    for (int i = 0; i < (D == 3 ? 3000 : 300); ++i)
+    {
+        const double r = radius * (0.9 + 0.2 * uniform());
+        p.add(vec<D>(w * uniform(), 10 * diameter * uniform(), w * uniform()), r, density,
+              Group::sand, i);
+    }
+    p.entrained.assign(p.size(), Flight::inBed);
+    p.entrained[7] = Flight::airborne; // not in the map
+    ExposureMap<D> culled(box<D>(w, w, w), 0.1 * diameter), every(box<D>(w, w, w), 0.1 * diameter);
+    std::vector<double> got, expected;
+    culled.compute(p, got);
+    every.computeStill(p, std::vector<std::uint8_t>(p.size(), 1));
+    every.computeOver(p, {}, expected);
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        ASSERT_EQ(got[i], expected[i]) << "grain " << i;
+    }
+    EXPECT_EQ(culled.owners(), every.owners());
+    EXPECT_GT(culled.buriedGrains(), p.size() / 2); // most of a deep heap is buried
+    const auto exposed = std::count_if(got.begin(), got.end(), [](double f) { return f > 0.0; });
+    EXPECT_GT(static_cast<std::size_t>(exposed) + culled.buriedGrains(), p.size() / 2);
+}
+
 // The bed's motion over a run (dem::BedMotion): the crust's mean travel is the integral of its
 // velocity, unwrapped across the periodic seam (a sheet may slide further than the box); sand
 // held by the fixed bottom is not counted, free sand is.
