@@ -2,6 +2,9 @@
 add_test(NAME case.sandBed.smoke
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testSandBedSmoke ${CMAKE_SOURCE_DIR})
 set_tests_properties(case.sandBed.smoke PROPERTIES LABELS case TIMEOUT 600)
+add_test(NAME case.sandBed3D.smoke
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testSandBed3D ${CMAKE_SOURCE_DIR})
+set_tests_properties(case.sandBed3D.smoke PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME case.diameterSweep.table
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testDiameterSweepTable ${CMAKE_SOURCE_DIR})
 set_tests_properties(case.diameterSweep.table PROPERTIES LABELS case)
