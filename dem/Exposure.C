@@ -18,28 +18,69 @@ template <int D> ExposureMap<D>::ExposureMap(const Box<D>& box, double columnWid
     {
         columns_[1] = std::max(1, static_cast<int>(std::ceil(box.length[2] / width_)));
     }
-    topHeight_.resize(columns_[0] * columns_[1]);
-    owner_.resize(topHeight_.size());
+    topHeight_.assign(columns_[0] * columns_[1], -HUGE_VAL);
+    owner_.assign(topHeight_.size(), -1);
+    usedX_.assign(columns_[0], 0);
     stillTop_.assign(topHeight_.size(), -HUGE_VAL); // no still grain until computeStill
     stillOwner_.assign(topHeight_.size(), -1);
     for (int a = 0; a < 2; ++a)
     {
         blocks_[a] = (columns_[a] + blockColumns - 1) / blockColumns;
     }
-    blockLowest_.resize(blocks_[0] * blocks_[1]);
+    blockLowest_.assign(blocks_[0] * blocks_[1], -HUGE_VAL);
+}
+
+template <int D> void ExposureMap<D>::markUsed(int lo, int hi)
+{
+    const int n = columns_[0];
+    int c = ((lo % n) + n) % n;
+    for (int k = lo; k <= hi && k < lo + n; ++k)
+    {
+        if (!usedX_[c])
+        {
+            usedX_[c] = 1;
+            usedList_.push_back(c);
+        }
+        c = c + 1 == n ? 0 : c + 1;
+    }
 }
 
 template <int D> void ExposureMap<D>::findBlockLowest()
 {
-    std::fill(blockLowest_.begin(), blockLowest_.end(), HUGE_VAL);
-    for (int kz = 0; kz < columns_[1]; ++kz)
+    // Blocks without a used column hold -inf (no grain yet: nothing is below them); the others
+    // the lowest top of their columns, empty ones -inf too.
+    for (const int bx : blockColumnsSet_)
     {
-        const double* row = topHeight_.data() + columns_[0] * kz;
-        double* lowest = blockLowest_.data() + blocks_[0] * (kz / blockColumns);
-        for (int kx = 0; kx < columns_[0]; ++kx)
+        for (int bz = 0; bz < blocks_[1]; ++bz)
         {
-            double& b = lowest[kx / blockColumns];
-            b = std::min(b, row[kx]);
+            blockLowest_[bx + blocks_[0] * bz] = -HUGE_VAL;
+        }
+    }
+    blockColumnsSet_.clear();
+    std::vector<std::uint8_t> seen(blocks_[0], 0);
+    for (const int x : usedList_)
+    {
+        const int bx = x / blockColumns;
+        if (seen[bx])
+        {
+            continue;
+        }
+        seen[bx] = 1;
+        blockColumnsSet_.push_back(bx);
+        const int x1 = std::min(columns_[0], (bx + 1) * blockColumns);
+        for (int bz = 0; bz < blocks_[1]; ++bz)
+        {
+            double lowest = HUGE_VAL;
+            const int z1 = std::min(columns_[1], (bz + 1) * blockColumns);
+            for (int kz = bz * blockColumns; kz < z1; ++kz)
+            {
+                const double* row = topHeight_.data() + columns_[0] * kz;
+                for (int kx = bx * blockColumns; kx < x1; ++kx)
+                {
+                    lowest = std::min(lowest, row[kx]);
+                }
+            }
+            blockLowest_[bx + blocks_[0] * bz] = lowest;
         }
     }
 }
@@ -134,6 +175,7 @@ template <int D> void ExposureMap<D>::add(const Particles<D>& p, std::size_t i)
     int lo[2], hi[2];
     span(p, i, lo, hi);
     const int x0 = lo[0], x1 = hi[0], z0 = lo[1], z1 = hi[1];
+    markUsed(x0, x1);
     for (int kz = z0; kz <= z1; ++kz)
     {
         const double dz = D == 3 ? (kz + 0.5) * cz - z : 0.0;
@@ -165,11 +207,25 @@ template <int D>
 void ExposureMap<D>::fractions(std::size_t grains, std::vector<double>& fraction) const
 {
     fraction.assign(grains, 0.0);
-    for (int owner : owner_)
+    auto count = [&](int owner)
     {
         if (owner >= 0)
         {
             fraction[owner] += 1.0;
+        }
+    };
+    if (wholeMapUsed_)
+    {
+        std::for_each(owner_.begin(), owner_.end(), count);
+    }
+    else
+    {
+        for (int kz = 0; kz < columns_[1]; ++kz)
+        {
+            for (const int x : usedList_)
+            {
+                count(owner_[x + columns_[0] * kz]);
+            }
         }
     }
     for (std::size_t i = 0; i < grains; ++i)
@@ -180,8 +236,28 @@ void ExposureMap<D>::fractions(std::size_t grains, std::vector<double>& fraction
 
 template <int D> void ExposureMap<D>::clear(std::size_t grains)
 {
-    std::fill(topHeight_.begin(), topHeight_.end(), -HUGE_VAL);
-    std::fill(owner_.begin(), owner_.end(), -1);
+    if (wholeMapUsed_)
+    {
+        std::fill(topHeight_.begin(), topHeight_.end(), -HUGE_VAL);
+        std::fill(owner_.begin(), owner_.end(), -1);
+        wholeMapUsed_ = false;
+    }
+    else
+    {
+        for (int kz = 0; kz < columns_[1]; ++kz)
+        {
+            for (const int x : usedList_)
+            {
+                topHeight_[x + columns_[0] * kz] = -HUGE_VAL;
+                owner_[x + columns_[0] * kz] = -1;
+            }
+        }
+    }
+    for (const int x : usedList_)
+    {
+        usedX_[x] = 0;
+    }
+    usedList_.clear();
     samples_.assign(grains, 0);
 }
 
@@ -253,6 +329,7 @@ void ExposureMap<D>::computeOver(const Particles<D>& p, const std::vector<int>& 
 {
     topHeight_ = stillTop_;
     owner_ = stillOwner_;
+    wholeMapUsed_ = true; // (the still grains' columns are not among usedList_)
     samples_.resize(p.size(), 0);
     for (const int i : moving)
     {

@@ -64,7 +64,15 @@ private:
     static constexpr int blockColumns = 4;
     int blocks_[2] = {1, 1};
     std::vector<double> blockLowest_;
+    std::vector<int> blockColumnsSet_; // the block columns (along x) findBlockLowest last set
     void findBlockLowest();
+    // The columns along x that the map may hold a grain in (the others are empty), so that a
+    // rank's map costs what its own grains reach, not the whole plan; the whole map after
+    // computeOver, which copies the still grains' map.
+    std::vector<std::uint8_t> usedX_;
+    std::vector<int> usedList_;
+    bool wholeMapUsed_ = false;
+    void markUsed(int lo, int hi);
     bool belowBlocks(const int (&lo)[2], const int (&hi)[2], double highest) const;
 
     void clear(std::size_t grains); // an empty map, no column counted

@@ -803,6 +803,46 @@ TYPED_TEST(ExposureTest, LeavingOutTheBuriedGrainsChangesNothing)
     EXPECT_GT(static_cast<std::size_t>(exposed) + culled.buriedGrains(), p.size() / 2);
 }
 
+TYPED_TEST(ExposureTest, AReusedMapForgetsTheColumnsOfTheLastGrains)
+{
+    // The map resets only the columns its last grains reached (a rank's map costs what its own
+    // grains cover): computed for a heap in one part of the plan, then for a heap elsewhere and
+    // across the periodic seam, it must give what a new map gives, owners included; and again
+    // after a sleeping-bed update (computeOver), which fills the whole map.
+    constexpr int D = TypeParam::value;
+    const double w = 10.7 * diameter;
+    unsigned state = 99u;
+    auto uniform = [&state]
+    {
+        state = state * 1664525u + 1013904223u;
+        return (state >> 8) / double(1u << 24);
+    };
+    auto heap = [&](double x0, double x1)
+    {
+        Particles<D> p;
+        for (int i = 0; i < (D == 3 ? 600 : 80); ++i)
+        {
+            p.add(vec<D>(x0 + (x1 - x0) * uniform(), 3 * diameter * uniform(), w * uniform()),
+                  radius * (0.9 + 0.2 * uniform()), density, Group::sand, i);
+        }
+        return p;
+    };
+    const Particles<D> first = heap(0.1 * w, 0.4 * w), second = heap(0.8 * w, 1.2 * w);
+    ExposureMap<D> reused(box<D>(w, w, w), 0.1 * diameter);
+    std::vector<double> got, expected;
+    reused.compute(first, got);
+    reused.computeStill(first, std::vector<std::uint8_t>(first.size(), 1));
+    for (int round = 0; round < 2; ++round)
+    {
+        reused.compute(second, got);
+        ExposureMap<D> fresh(box<D>(w, w, w), 0.1 * diameter);
+        fresh.compute(second, expected);
+        EXPECT_EQ(got, expected) << "round " << round;
+        EXPECT_EQ(reused.owners(), fresh.owners()) << "round " << round;
+        reused.computeOver(first, {}, got); // the whole map, from the still grains' copy
+    }
+}
+
 // The bed's motion over a run (dem::BedMotion): the crust's mean travel is the integral of its
 // velocity, unwrapped across the periodic seam (a sheet may slide further than the box); sand
 // held by the fixed bottom is not counted, free sand is.
