@@ -9,6 +9,15 @@
 namespace dem
 {
 
+namespace
+{
+// The column k (unwrapped, possibly across a periodic side) among n: 0 .. n-1.
+int wrapped(int k, int n)
+{
+    return ((k % n) + n) % n;
+}
+} // namespace
+
 template <int D> ExposureMap<D>::ExposureMap(const Box<D>& box, double columnWidth) : box_(box)
 {
     requirePositive("exposure/columnWidth", columnWidth);
@@ -28,12 +37,13 @@ template <int D> ExposureMap<D>::ExposureMap(const Box<D>& box, double columnWid
         blocks_[a] = (columns_[a] + blockColumns - 1) / blockColumns;
     }
     blockLowest_.assign(blocks_[0] * blocks_[1], -HUGE_VAL);
+    blockColumnSet_.assign(blocks_[0], 0);
 }
 
 template <int D> void ExposureMap<D>::markUsed(int lo, int hi)
 {
     const int n = columns_[0];
-    int c = ((lo % n) + n) % n;
+    int c = wrapped(lo, n);
     for (int k = lo; k <= hi && k < lo + n; ++k)
     {
         if (!usedX_[c])
@@ -51,21 +61,21 @@ template <int D> void ExposureMap<D>::findBlockLowest()
     // the lowest top of their columns, empty ones -inf too.
     for (const int bx : blockColumnsSet_)
     {
+        blockColumnSet_[bx] = 0;
         for (int bz = 0; bz < blocks_[1]; ++bz)
         {
             blockLowest_[bx + blocks_[0] * bz] = -HUGE_VAL;
         }
     }
     blockColumnsSet_.clear();
-    std::vector<std::uint8_t> seen(blocks_[0], 0);
     for (const int x : usedList_)
     {
         const int bx = x / blockColumns;
-        if (seen[bx])
+        if (blockColumnSet_[bx])
         {
             continue;
         }
-        seen[bx] = 1;
+        blockColumnSet_[bx] = 1;
         blockColumnsSet_.push_back(bx);
         const int x1 = std::min(columns_[0], (bx + 1) * blockColumns);
         for (int bz = 0; bz < blocks_[1]; ++bz)
@@ -89,7 +99,6 @@ template <int D>
 bool ExposureMap<D>::belowBlocks(const int (&lo)[2], const int (&hi)[2], double highest) const
 {
     // the blocks of the columns lo .. hi, wrapped: at most two ranges along each axis
-    auto wrapped = [](int k, int n) { return ((k % n) + n) % n; };
     for (int kz = lo[1]; kz <= hi[1];)
     {
         const int wz = wrapped(kz, columns_[1]);
@@ -145,9 +154,9 @@ bool ExposureMap<D>::hidden(const Particles<D>& p, std::size_t i, const int (&lo
         const int first = std::max(lo[0], static_cast<int>(std::floor((x - half) / width_ - 0.5)));
         const int last =
             std::min(hi[0], static_cast<int>(std::floor((x + half) / width_ - 0.5)) + 1);
-        const int wz = ((kz % columns_[1]) + columns_[1]) % columns_[1];
+        const int wz = wrapped(kz, columns_[1]);
         const double* row = topHeight_.data() + columns_[0] * wz;
-        int c = ((first % columns_[0]) + columns_[0]) % columns_[0];
+        int c = wrapped(first, columns_[0]);
         for (int kx = first; kx <= last; ++kx)
         {
             if (!(row[c] > highest))
@@ -179,7 +188,7 @@ template <int D> void ExposureMap<D>::add(const Particles<D>& p, std::size_t i)
     for (int kz = z0; kz <= z1; ++kz)
     {
         const double dz = D == 3 ? (kz + 0.5) * cz - z : 0.0;
-        const int wz = ((kz % columns_[1]) + columns_[1]) % columns_[1];
+        const int wz = wrapped(kz, columns_[1]);
         for (int kx = x0; kx <= x1; ++kx)
         {
             const double dx = (kx + 0.5) * width_ - x;
@@ -188,7 +197,7 @@ template <int D> void ExposureMap<D>::add(const Particles<D>& p, std::size_t i)
             {
                 continue;
             }
-            const int column = ((kx % columns_[0]) + columns_[0]) % columns_[0] + columns_[0] * wz;
+            const int column = wrapped(kx, columns_[0]) + columns_[0] * wz;
             ++samples_[i];
             // The highest top owns the column; of equal tops, the grain of lower index (so that
             // computeOver, which adds the still grains first, gives what compute gives).

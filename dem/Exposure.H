@@ -64,7 +64,8 @@ private:
     static constexpr int blockColumns = 4;
     int blocks_[2] = {1, 1};
     std::vector<double> blockLowest_;
-    std::vector<int> blockColumnsSet_; // the block columns (along x) findBlockLowest last set
+    std::vector<int> blockColumnsSet_;         // the block columns (along x) last set
+    std::vector<std::uint8_t> blockColumnSet_; // and per block column, whether it is one
     void findBlockLowest();
     // The columns along x that the map may hold a grain in (the others are empty), so that a
     // rank's map costs what its own grains reach, not the whole plan; the whole map after

@@ -713,6 +713,36 @@ TYPED_TEST(ExposureTest, CoveredGrainIsHiddenTopOfAPileIsExposed)
     EXPECT_GT(f[1], 0.0);            // the lid is visible
 }
 
+namespace
+{
+
+// Draws in [0, 1) from a linear congruential generator: the same numbers on every platform.
+struct Draws
+{
+    unsigned state;
+    double operator()()
+    {
+        state = state * 1664525u + 1013904223u;
+        return (state >> 8) / double(1u << 24);
+    }
+};
+
+// A random heap of `count` overlapping grains: x in [x0, x1), y in [0, height), z in [0, w),
+// radii radius (low + spread u).
+template <int D>
+void addHeap(Particles<D>& p, Draws& uniform, int count, double x0, double x1, double height,
+             double w, double low, double spread)
+{
+    for (int i = 0; i < count; ++i)
+    {
+        const double r = radius * (low + spread * uniform());
+        p.add(vec<D>(x0 + (x1 - x0) * uniform(), height * uniform(), w * uniform()), r, density,
+              Group::sand, i);
+    }
+}
+
+} // namespace
+
 TYPED_TEST(ExposureTest, MapOfStillGrainsWithTheMovingOnesAddedIsTheWholeMap)
 {
     // computeStill + computeOver (a bed mostly asleep) against compute, on a random heap of
@@ -721,18 +751,8 @@ TYPED_TEST(ExposureTest, MapOfStillGrainsWithTheMovingOnesAddedIsTheWholeMap)
     constexpr int D = TypeParam::value;
     const double w = 12 * diameter;
     Particles<D> p;
-    unsigned state = 12345u;
-    auto uniform = [&state]
-    {
-        state = state * 1664525u + 1013904223u;
-        return (state >> 8) / double(1u << 24);
-    };
-    for (int i = 0; i < (D == 3 ? 400 : 60); ++i)
-    {
-        const double r = radius * (0.7 + 0.6 * uniform());
-        p.add(vec<D>(w * uniform(), 4 * diameter * uniform(), w * uniform()), r, density,
-              Group::sand, i);
-    }
+    Draws uniform{12345u};
+    addHeap(p, uniform, D == 3 ? 400 : 60, 0.0, w, 4 * diameter, w, 0.7, 0.6);
     std::vector<std::uint8_t> still(p.size());
     std::vector<int> moving;
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -767,24 +787,14 @@ TYPED_TEST(ExposureTest, MapOfStillGrainsWithTheMovingOnesAddedIsTheWholeMap)
 
 TYPED_TEST(ExposureTest, LeavingOutTheBuriedGrainsChangesNothing)
 {
-    // compute leaves out the grains it finds buried (ExposureMap::findBuried); the map of every
+    // compute leaves out the grains it finds hidden (ExposureMap::compute); the map of every
     // grain (computeStill of all, computeOver of none) must be the same to the bit, on a deep
     // random heap across the periodic sides, with a plan whose columns do not fill whole blocks.
     constexpr int D = TypeParam::value;
     const double w = 11.3 * diameter;
     Particles<D> p;
-    unsigned state = 271u;
-    auto uniform = [&state]
-    {
-        state = state * 1664525u + 1013904223u;
-        return (state >> 8) / double(1u << 24);
-    };
-    for (int i = 0; i < (D == 3 ? 3000 : 300); ++i)
-    {
-        const double r = radius * (0.9 + 0.2 * uniform());
-        p.add(vec<D>(w * uniform(), 10 * diameter * uniform(), w * uniform()), r, density,
-              Group::sand, i);
-    }
+    Draws uniform{271u};
+    addHeap(p, uniform, D == 3 ? 3000 : 300, 0.0, w, 10 * diameter, w, 0.9, 0.2);
     p.entrained.assign(p.size(), Flight::inBed);
     p.entrained[7] = Flight::airborne; // not in the map
     ExposureMap<D> culled(box<D>(w, w, w), 0.1 * diameter), every(box<D>(w, w, w), 0.1 * diameter);
@@ -811,23 +821,10 @@ TYPED_TEST(ExposureTest, AReusedMapForgetsTheColumnsOfTheLastGrains)
     // after a sleeping-bed update (computeOver), which fills the whole map.
     constexpr int D = TypeParam::value;
     const double w = 10.7 * diameter;
-    unsigned state = 99u;
-    auto uniform = [&state]
-    {
-        state = state * 1664525u + 1013904223u;
-        return (state >> 8) / double(1u << 24);
-    };
-    auto heap = [&](double x0, double x1)
-    {
-        Particles<D> p;
-        for (int i = 0; i < (D == 3 ? 600 : 80); ++i)
-        {
-            p.add(vec<D>(x0 + (x1 - x0) * uniform(), 3 * diameter * uniform(), w * uniform()),
-                  radius * (0.9 + 0.2 * uniform()), density, Group::sand, i);
-        }
-        return p;
-    };
-    const Particles<D> first = heap(0.1 * w, 0.4 * w), second = heap(0.8 * w, 1.2 * w);
+    Draws uniform{99u};
+    Particles<D> first, second;
+    addHeap(first, uniform, D == 3 ? 600 : 80, 0.1 * w, 0.4 * w, 3 * diameter, w, 0.9, 0.2);
+    addHeap(second, uniform, D == 3 ? 600 : 80, 0.8 * w, 1.2 * w, 3 * diameter, w, 0.9, 0.2);
     ExposureMap<D> reused(box<D>(w, w, w), 0.1 * diameter);
     std::vector<double> got, expected;
     reused.compute(first, got);
