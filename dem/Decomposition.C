@@ -258,6 +258,15 @@ Decomposition<D>::Decomposition(Simulation<D>& sim, MPI_Comm comm, int slabsAlon
     {
         return; // the serial engine, untouched
     }
+    if (sim.sortInterval() > 0)
+    {
+        // (here, before the system is cut up: setExchange would refuse it after)
+        std::ostringstream msg;
+        msg << "must be 0 (or absent) with a domain decomposition over MPI ranks, got "
+            << sim.sortInterval() << ": the spatial sort renumbers the grains, which the ranks "
+            << "number themselves; set it to 0 or run on one rank";
+        throw InputError("numerics/sortInterval", msg.str());
+    }
     auto& p = sim.particles();
     slabs_[1] = slabsAlongZ;
     slabs_[0] = size_ / slabsAlongZ;

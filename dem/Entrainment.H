@@ -79,7 +79,9 @@ private:
     double surface_;
     bool freeGrainsOnly_;
     std::vector<TakeoffEvent<D>> events_;
-    std::vector<std::uint8_t> bonded_; // (freeGrainsOnly) per grain: an intact bond
+    // (freeGrainsOnly) per grain: an intact bond; made afresh in each check that needs it, so it
+    // holds nothing by index from one step to the next (the grains may be renumbered between)
+    std::vector<std::uint8_t> bonded_;
 };
 
 template <int D> class WindDrag
@@ -242,7 +244,12 @@ private:
     bool bedScalesSet_ = false;
     // Sleeping grains (Simulation::sleeping()): the drag of each grain at its last awake step
     // (the one it keeps asleep), the u* it was computed with, and whether the exposure map was
-    // made with every grain asleep and none has woken since (then nothing has moved).
+    // made with every grain asleep and none has woken since (then nothing has moved). The only
+    // state kept here by grain index between steps (the exposures are the grains' own,
+    // particles().exposure): the spatial sort, which renumbers the grains, is refused with
+    // sleeping grains, and removeGrains wakes every grain, which renews these before they are
+    // read (a drag is kept from the step a grain falls asleep in; the still map from the
+    // sleepTransitions() it was made at).
     std::vector<Vec<D>> lastDrag_;
     double appliedUStar_ = -1.0;
     double appliedFactor_ = -1.0; // s of the kept drags

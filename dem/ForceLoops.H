@@ -147,9 +147,12 @@ void Simulation<D>::pairForcesFlat(const Law& law, double historyDt)
     using PS = PlainSpace<D>;
     constexpr int S = PS::spinSize;
     static_assert(sizeof(SpinD) == S * sizeof(double), "spins are packed doubles");
+    updateNearPairs(); // no other pair of the list can touch
     auto& p = particles_;
     auto& list = list_;
-    const int pairs = static_cast<int>(list.pairs());
+    const int pairs = static_cast<int>(nearPairs_.size());
+    const int* near = nearPairs_.data();
+    const bool all = nearPairsAreAll_;
     // The columns of a block: distance (D), relative velocity (D), arm spin (S), reach, the pair's
     // sqrt(m_eff), spring (D, in and out), force (D), n x ft (S); 256 contacts of them (3D: 41 kB)
     // stay in the cache.
@@ -198,47 +201,52 @@ void Simulation<D>::pairForcesFlat(const Law& law, double historyDt)
     for (int first = 0; first < pairs; first += block)
     {
         const int last = std::min(first + block, pairs);
-        // gather
-        int contacts = 0;
-        for (int k = first; k < last; ++k)
+        // gather (the whole list's pairs, or the near ones: an instance for each)
+        const auto gather = [&](auto wholeList)
         {
-            const int i = row[k], j = partner[k];
-            const double* sh = shift + D * image[k];
-            double d[D];
-            for (int a = 0; a < D; ++a)
+            int contacts = 0;
+            for (int q = first; q < last; ++q)
             {
-                d[a] = x[D * i + a] - x[D * j + a] - sh[a];
-            }
-            double d2 = d[0] * d[0];
-            for (int a = 1; a < D; ++a)
-            {
-                d2 += d[a] * d[a];
-            }
-            const double reach = r[i] + r[j];
-            double* spring = shear + D * k;
-            if (d2 >= reach * reach)
-            {
+                const int k = decltype(wholeList)::value ? q : near[q], i = row[k], j = partner[k];
+                const double* sh = shift + D * image[k];
+                double d[D];
                 for (int a = 0; a < D; ++a)
                 {
-                    spring[a] = 0.0; // an open contact forgets its spring
+                    d[a] = x[D * i + a] - x[D * j + a] - sh[a];
                 }
-                continue;
+                double d2 = d[0] * d[0];
+                for (int a = 1; a < D; ++a)
+                {
+                    d2 += d[a] * d[a];
+                }
+                const double reach = r[i] + r[j];
+                double* spring = shear + D * k;
+                if (d2 >= reach * reach)
+                {
+                    for (int a = 0; a < D; ++a)
+                    {
+                        spring[a] = 0.0; // an open contact forgets its spring
+                    }
+                    continue;
+                }
+                const int b = contacts++;
+                contact[b] = k;
+                for (int a = 0; a < D; ++a)
+                {
+                    col[(cD + a) * stride + b] = d[a];
+                    col[(cV + a) * stride + b] = v[D * i + a] - v[D * j + a];
+                    col[(cSpring + a) * stride + b] = spring[a];
+                }
+                for (int a = 0; a < S; ++a)
+                {
+                    col[(cW + a) * stride + b] = r[i] * w[S * i + a] + r[j] * w[S * j + a];
+                }
+                col[cReach * stride + b] = reach;
+                col[cMass * stride + b] = sqrtMass[k];
             }
-            const int b = contacts++;
-            contact[b] = k;
-            for (int a = 0; a < D; ++a)
-            {
-                col[(cD + a) * stride + b] = d[a];
-                col[(cV + a) * stride + b] = v[D * i + a] - v[D * j + a];
-                col[(cSpring + a) * stride + b] = spring[a];
-            }
-            for (int a = 0; a < S; ++a)
-            {
-                col[(cW + a) * stride + b] = r[i] * w[S * i + a] + r[j] * w[S * j + a];
-            }
-            col[cReach * stride + b] = reach;
-            col[cMass * stride + b] = sqrtMass[k];
-        }
+            return contacts;
+        };
+        const int contacts = all ? gather(std::true_type{}) : gather(std::false_type{});
 
         // law
         const auto load = [col](int c, int b)
@@ -414,6 +422,154 @@ void Simulation<D>::wallForces(const Law& law, double historyDt)
             ledger_.walls += loss;
             p.force[i] += force;
             p.torque[i] += torque;
+        }
+    }
+}
+
+// The wall contacts of the common case (no sleeping grains, no energy ledger) in the three passes
+// of pairForcesFlat, one wall after the other: gather the candidates that touch the wall (the
+// others forget their spring), the law on the block's contacts at once, and the forces and
+// moments added to the grains. A grain's force gets its bottom wall's force, then its top wall's,
+// as in wallForces, so that the two give the same bits (tests/dem/TestFlatKernel.C).
+template <int D>
+template <class Law>
+void Simulation<D>::wallForcesFlat(const Law& law, double historyDt)
+{
+    using PV = PlainVec<D>;
+    using PS = PlainSpace<D>;
+    constexpr int S = PS::spinSize;
+    auto& p = particles_;
+    constexpr int block = 256, stride = block + 8; // (as in pairForcesFlat)
+    enum : int
+    {
+        cOverlap = 0,
+        cMass = 1,
+        cV = 2,
+        cW = cV + D,
+        cSpring = cW + S,
+        cForce = cSpring + D,
+        cMoment = cForce + D,
+        columns = cMoment + S
+    };
+    pairColumns_.resize(std::max(pairColumns_.size(), static_cast<std::size_t>(stride) * columns));
+    contactPairs_.resize(std::max(contactPairs_.size(), static_cast<std::size_t>(block)));
+    double* __restrict col = pairColumns_.data();
+    int* contact = contactPairs_.data();
+    const double* x = reinterpret_cast<const double*>(p.position.data());
+    const double* v = reinterpret_cast<const double*>(p.velocity.data());
+    const double* w = reinterpret_cast<const double*>(p.angularVelocity.data());
+    const double* r = p.radius.data();
+    const double* mass = p.mass.data();
+    double* f = reinterpret_cast<double*>(p.force.data());
+    double* t = reinterpret_cast<double*>(p.torque.data());
+    const Law lanes = law; // (a copy: see pairForcesFlat)
+    const double dt = historyDt;
+    const double height = box_.length[verticalAxis];
+    const int walls = box_.topWall ? 2 : 1;
+    const int candidates = static_cast<int>(wallCandidates_.size());
+    for (int wall = 0; wall < walls; ++wall)
+    {
+        double* shear = reinterpret_cast<double*>(wallShear_[wall].data());
+        PV nrm = PV::Zero(); // from the wall into the box
+        nrm.c[verticalAxis] = wall == 0 ? 1.0 : -1.0;
+        for (int first = 0; first < candidates; first += block)
+        {
+            const int last = std::min(first + block, candidates);
+            // gather
+            int contacts = 0;
+            for (int c = first; c < last; ++c)
+            {
+                const int i = wallCandidates_[c];
+                const double y = x[D * i + verticalAxis];
+                const double overlap = wall == 0 ? r[i] - y : r[i] - (height - y);
+                double* spring = shear + D * i;
+                if (overlap <= 0.0) // the common case: no contact
+                {
+                    for (int a = 0; a < D; ++a)
+                    {
+                        spring[a] = 0.0;
+                    }
+                    continue;
+                }
+                const int b = contacts++;
+                contact[b] = i;
+                col[cOverlap * stride + b] = overlap;
+                col[cMass * stride + b] = mass[i];
+                for (int a = 0; a < D; ++a)
+                {
+                    col[(cV + a) * stride + b] = v[D * i + a];
+                    col[(cSpring + a) * stride + b] = spring[a];
+                }
+                for (int a = 0; a < S; ++a)
+                {
+                    col[(cW + a) * stride + b] = r[i] * w[S * i + a];
+                }
+            }
+
+            // law
+            const auto load = [col](int c, int b)
+            {
+                PV u;
+                for (int a = 0; a < D; ++a)
+                {
+                    u.c[a] = col[(c + a) * stride + b];
+                }
+                return u;
+            };
+#pragma GCC ivdep
+            for (int b = 0; b < contacts; ++b)
+            {
+                const double sqrtMass = std::sqrt(col[cMass * stride + b]); // the wall is fixed
+                typename PS::Spin arm;
+                if constexpr (D == 3)
+                {
+                    arm = load(cW, b);
+                }
+                else
+                {
+                    arm = col[cW * stride + b];
+                }
+                const PV vRel = load(cV, b) - PS::spinCross(arm, nrm);
+                const double vn = vRel.dot(nrm);
+                const PV vt = vRel - vn * nrm;
+                PV spring = load(cSpring, b);
+                PV ft;
+                const double fn =
+                    lanes.force(col[cOverlap * stride + b], sqrtMass, -vn, nrm, vt, spring, dt, ft);
+                const PV fc = fn * nrm + ft;
+                const auto nxf = PS::cross(nrm, ft);
+                for (int a = 0; a < D; ++a)
+                {
+                    col[(cSpring + a) * stride + b] = spring.c[a];
+                    col[(cForce + a) * stride + b] = fc.c[a];
+                }
+                if constexpr (D == 3)
+                {
+                    for (int a = 0; a < S; ++a)
+                    {
+                        col[(cMoment + a) * stride + b] = nxf.c[a];
+                    }
+                }
+                else
+                {
+                    col[cMoment * stride + b] = nxf;
+                }
+            }
+
+            // scatter
+            for (int b = 0; b < contacts; ++b)
+            {
+                const int i = contact[b];
+                for (int a = 0; a < D; ++a)
+                {
+                    shear[D * i + a] = col[(cSpring + a) * stride + b];
+                    f[D * i + a] += col[(cForce + a) * stride + b];
+                }
+                for (int a = 0; a < S; ++a)
+                {
+                    t[S * i + a] += -r[i] * col[(cMoment + a) * stride + b];
+                }
+            }
         }
     }
 }

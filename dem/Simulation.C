@@ -105,6 +105,10 @@ template <int D> void Simulation<D>::removeGrains(const std::vector<bool>& remov
     forcesValid_ = false;
     timeStepChecked_ = false;
     wakeAll();
+    for (auto& hook : renumberHooks_)
+    {
+        hook(keep);
+    }
 }
 
 template <int D> void Simulation<D>::sortGrains()
@@ -136,6 +140,10 @@ template <int D> void Simulation<D>::sortGrains()
         b.j = newIndex[b.j];
     }
     ++renumberings_;
+    for (auto& hook : renumberHooks_)
+    {
+        hook(order);
+    }
 }
 
 template <int D> void Simulation<D>::setStiffnessScale(double scale)
@@ -320,7 +328,9 @@ template <int D> std::vector<ContactRecord<D>> Simulation<D>::contactHistory() c
 
 template <int D> void Simulation<D>::restoreState(const std::vector<ContactRecord<D>>& records)
 {
-    rebuild();
+    // (in the order loaded: what a restart restores by index after this, the exposures and the
+    // flight flags, stays with its grains)
+    rebuild(SortRule::keep);
     std::unordered_map<std::int64_t, int> index;
     for (std::size_t i = 0; i < particles_.size(); ++i)
     {
@@ -410,7 +420,7 @@ template <int D> void Simulation<D>::checkTimeStep() const
     }
 }
 
-template <int D> void Simulation<D>::rebuild()
+template <int D> void Simulation<D>::rebuild(SortRule sort)
 {
     checkFinite();
     auto& p = particles_;
@@ -435,12 +445,17 @@ template <int D> void Simulation<D>::rebuild()
     {
         exchange_->redistribute(*this);
     }
-    else if (settings_.sortInterval > 0 && rebuilds_ % settings_.sortInterval == 0)
+    else if (settings_.sortInterval > 0 && sort == SortRule::whenDue)
     {
-        sortGrains();
+        if (rebuildsSinceSort_ < 0 || rebuildsSinceSort_ >= settings_.sortInterval)
+        {
+            sortGrains();
+            rebuildsSinceSort_ = 0;
+        }
+        ++rebuildsSinceSort_;
     }
-    ++rebuilds_;
     list_.build(p, box_, skin_);
+    nearPairsValid_ = false;
     if (exchange_)
     {
         exchange_->afterBuild(*this);
@@ -473,6 +488,75 @@ template <int D> void Simulation<D>::rebuild()
         }
     }
     maxDisplacement2_ = 0.0;
+}
+
+// The list's pairs closer than nearMargin = skin / 10 (surface to surface), found again whenever a
+// grain has moved half of it since: until then no other pair of the list can touch, so the flat
+// kernel checks these only. Its contacts, and their order, are those of the whole list: the
+// forces are the same bits. A pair left out is open, and its spring is zeroed here, as the
+// kernel would have at its next step. When nine in ten pairs are near (a packed bed), the kernel
+// takes the whole list until its next build: then no check is needed.
+template <int D> void Simulation<D>::updateNearPairs()
+{
+    const auto& p = particles_;
+    const double nearMargin = 0.1 * skin_;
+    if (nearPairsValid_ && nearPairsAreAll_)
+    {
+        return;
+    }
+    if (nearPairsValid_ && positionAtNearBuild_.size() == p.size())
+    {
+        const double* __restrict x = reinterpret_cast<const double*>(p.position.data());
+        const double* __restrict x0 = reinterpret_cast<const double*>(positionAtNearBuild_.data());
+        double move2 = 0.0;
+        bool invalid = false;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            double e2 = 0.0;
+            for (int a = 0; a < D; ++a)
+            {
+                const double e = x[D * i + a] - x0[D * i + a];
+                e2 = a == 0 ? e * e : e2 + e * e;
+            }
+            invalid |= !(e2 == e2); // NaN: the list is made again, for the kernel to see it
+            move2 = e2 > move2 ? e2 : move2;
+        }
+        const double allowed = 0.99 * nearMargin; // (a slack for the rounding of the distances)
+        if (!invalid && 4.0 * move2 <= allowed * allowed)
+        {
+            return;
+        }
+    }
+    const VecD* x = p.position.data();
+    const double* r = p.radius.data();
+    const auto& list = list_;
+    nearPairs_.clear();
+    for (std::size_t k = 0; k < list.pairs(); ++k)
+    {
+        const int i = list.row[k], j = list.partner[k];
+        const double d2 = (x[i] - x[j] - list.shift[list.image[k]]).squaredNorm();
+        const double near = r[i] + r[j] + nearMargin;
+        if (!(d2 >= near * near)) // (NaN: kept, for the kernel to see)
+        {
+            nearPairs_.push_back(static_cast<int>(k));
+        }
+        else
+        {
+            list_.shear[k].setZero();
+        }
+    }
+    nearPairsAreAll_ = nearPairs_.size() * 10 >= list.pairs() * 9;
+    if (nearPairsAreAll_)
+    {
+        nearPairs_.resize(list.pairs());
+        for (std::size_t k = 0; k < list.pairs(); ++k)
+        {
+            nearPairs_[k] = static_cast<int>(k);
+        }
+    }
+    positionAtNearBuild_ = p.position;
+    nearPairsValid_ = true;
+    ++nearPairBuilds_;
 }
 
 template <int D> void Simulation<D>::checkFinite() const
@@ -567,11 +651,20 @@ template <int D> void Simulation<D>::computeForces(bool advanceHistory)
     }
     else
     {
-        for (std::size_t i = 0; i < p.size(); ++i)
+        // (on plain doubles, so that the compiler makes SIMD lanes of grains)
+        constexpr int S = sizeof(SpinD) / sizeof(double);
+        double* __restrict f = reinterpret_cast<double*>(p.force.data());
+        double* __restrict t = reinterpret_cast<double*>(p.torque.data());
+        const double* __restrict mass = p.mass.data();
+        for (std::size_t i = 0; i < owned; ++i)
         {
-            p.force[i] = i < owned ? VecD(p.mass[i] * g) : VecD(VecD::Zero()); // ghosts: pairs
-            p.torque[i] = Space<D>::zeroSpin();
+            for (int a = 0; a < D; ++a)
+            {
+                f[D * i + a] = mass[i] * g[a];
+            }
         }
+        std::fill(f + D * owned, f + D * p.size(), 0.0); // ghosts: their pairs only
+        std::fill(t, t + S * p.size(), 0.0);
         contact_.visit(
             [&](const auto& law)
             {
@@ -580,7 +673,9 @@ template <int D> void Simulation<D>::computeForces(bool advanceHistory)
                           : pairForcesFlat(law, historyDt);
             });
     }
-    contact_.visit([&](const auto& law) { wallForces(law, historyDt); });
+    contact_.visit(
+        [&](const auto& law)
+        { anyAsleep || ledgerOn_ ? wallForces(law, historyDt) : wallForcesFlat(law, historyDt); });
     bondModel_.visit([&](const auto& law) { bondForces(law, historyDt); });
     if (exchange_)
     {

@@ -13,6 +13,9 @@
 //   skin              Verlet skin as a fraction of the smallest diameter       -     0.1
 //   sleeping          grains at rest stop being integrated (SleepSettings)     -     off
 //   sleepingCoeffs    speed, forceTolerance, checkInterval, quietChecks (below)
+//   sortInterval      the grains renumbered along a space-filling curve every
+//                     N list rebuilds (a speed knob: the same physics, the
+//                     forces summed in another order)                          -     0 (off)
 #pragma once
 
 #include "Box.H"
@@ -54,10 +57,11 @@ template <int D> struct EngineSettings
     double stiffnessScale = 1.0;    // [-] multiplies kn and ks
     double skin = 0.0;              // [m] Verlet skin; 0 means 0.1 of the smallest diameter
     SleepSettings sleeping;         // off by default
-    // [list rebuilds] the grains are re-sorted along a space-filling curve (SpatialOrder.H) at
-    // every sortInterval-th rebuild, their springs and bonds with them; 0: never (the default).
-    // Renumbers the grains (renumberings() counts it): not with sleeping grains, a decomposition
-    // over ranks, or code that keeps grain indices from one step to the next.
+    // [list rebuilds] numerics/sortInterval: the grains are re-sorted along a space-filling curve
+    // (SpatialOrder.H) at every sortInterval-th rebuild of the steps, their springs and bonds with
+    // them; 0: never (the default). Renumbers the grains (renumberings() counts it; code that
+    // keeps values by grain index follows through addRenumberHook): not with sleeping grains or
+    // a decomposition over ranks.
     int sortInterval = 0;
 
     static Vec<D> gravityDown()
@@ -214,6 +218,15 @@ public:
     double timeStep() const { return dt_; }
 
     void addForceHook(ForceHook hook) { hooks_.push_back(std::move(hook)); }
+    // Code that keeps values by grain index outside the grain table (forEachGrainField) between
+    // steps follows the engine's renumberings through a hook: the spatial sort's
+    // (EngineSettings::sortInterval) and removeGrains'. It is called right after the grain table
+    // was renumbered, with order: new index k holds the grain of old index order[k] (shorter
+    // than the old table when grains were removed). Like a force hook it must outlive the
+    // simulation's steps. A decomposition over ranks renumbers its grains itself (storage access
+    // below) and calls none.
+    using RenumberHook = std::function<void(const std::vector<std::size_t>& order)>;
+    void addRenumberHook(RenumberHook hook) { renumberHooks_.push_back(std::move(hook)); }
 
     // The energy ledger (EnergyLedger): on, the force loops also sum what the contacts dissipate
     // and what breaking bonds release (a slower instance of the pair loop; off by default).
@@ -233,8 +246,11 @@ public:
     // rescaled); the time step must be set again.
     void setStiffnessScale(double scale);
     double stiffnessScale() const { return settings_.stiffnessScale; }
-    // Rebuilds the neighbour list now (wraps positions into the box).
-    void refreshNeighbours() { rebuild(); }
+    // Rebuilds the neighbour list now (wraps positions into the box). It keeps the grains' order
+    // (no spatial sort, and it does not count towards sortInterval), as restoreState does: what
+    // is made from the list in the order of the grains (a crust's bond strengths, drawn pair by
+    // pair) and what is saved by index after it stay what they are without the sort.
+    void refreshNeighbours() { rebuild(SortRule::keep); }
 
     // Sleeping grains (SleepSettings). Changing the settings wakes every grain, and so do
     // removing or fixing grains and restoreState: a restart starts awake. Added grains start
@@ -279,6 +295,14 @@ public:
     long steps() const { return steps_; }
     // How often the grains were renumbered by the spatial sort (EngineSettings::sortInterval).
     long renumberings() const { return renumberings_; }
+    // How often the flat pair kernel made its near pairs again (updateNearPairs).
+    long nearPairBuilds() const { return nearPairBuilds_; }
+    std::size_t nearPairs() const { return nearPairs_.size(); }
+    int sortInterval() const { return settings_.sortInterval; }
+    // The rebuilds of the steps since the last sort (-1: none yet), and a restart's way back to
+    // it, so that a continued run sorts at the rebuilds the written one did.
+    long rebuildsSinceSort() const { return rebuildsSinceSort_; }
+    void restoreRebuildsSinceSort(long n) { rebuildsSinceSort_ = n; }
     double skin() const { return skin_; }
     // [N/m] the contact law's stiffnesses after the stiffness scale
     double normalStiffness() const { return contact_.normalStiffness(); }
@@ -317,11 +341,23 @@ public:
     void chooseSkin(double smallestRadius);
     // Empties the neighbour list with its springs, so that the next build carries no spring over
     // by index (the grains are about to be renumbered).
-    void forgetContactHistory() { list_.forgetHistory(); }
+    void forgetContactHistory()
+    {
+        list_.forgetHistory();
+        nearPairsValid_ = false;
+    }
     // Right after a build: keeps the pairs (i, j) of the list for which keep(i, j) is true.
-    template <class Keep> void keepPairs(const Keep& keep) { list_.keepPairs(keep); }
+    template <class Keep> void keepPairs(const Keep& keep)
+    {
+        list_.keepPairs(keep);
+        nearPairsValid_ = false;
+    }
     // Sets the spring of the listed pair (i, j), seen from i; false if the pair is not listed.
-    bool setSpring(int i, int j, const VecD& spring) { return list_.setSpring(i, j, spring); }
+    bool setSpring(int i, int j, const VecD& spring)
+    {
+        nearPairsValid_ = false; // (a spring outside the near pairs must stay zero)
+        return list_.setSpring(i, j, spring);
+    }
     // This simulation without grains or bonds: box, contact, settings, bond parameters, skin,
     // time step (checked or not), time and step count. A decomposition gathers the whole system
     // into one.
@@ -346,9 +382,17 @@ private:
     std::vector<VecD> positionAtBuild_;
     std::vector<double> pairColumns_; // the flat pair kernel's columns (ForceLoops.H)
     std::vector<int> contactPairs_;   // and the pairs of its block's contacts
+    // The flat pair kernel's near pairs (updateNearPairs): the list's pairs closer than a tenth
+    // of the skin at positionAtNearBuild_, in the list's order.
+    std::vector<int> nearPairs_;
+    std::vector<VecD> positionAtNearBuild_;
+    bool nearPairsValid_ = false;
+    bool nearPairsAreAll_ = false; // the whole list, until it is built again
+    long nearPairBuilds_ = 0;
     std::vector<VecD> wallShear_[2];  // tangential springs with the bottom [0] and top [1] walls
     std::vector<int> wallCandidates_; // grains within a skin of a wall at the last rebuild
     std::vector<ForceHook> hooks_;
+    std::vector<RenumberHook> renumberHooks_;
     BondModel bondModel_;
     std::vector<Bond<D>> bonds_;
     std::size_t bondsBroken_ = 0;
@@ -360,7 +404,8 @@ private:
     double dt_ = 0.0;
     double time_ = 0.0;
     long steps_ = 0;
-    long rebuilds_ = 0, renumberings_ = 0;
+    long renumberings_ = 0;
+    long rebuildsSinceSort_ = -1; // -1: never sorted (the first rebuild sorts)
     bool forcesValid_ = false;
     bool rebuildDue_ = false; // the neighbour list is not of the current grains
     bool timeStepChecked_ = false;
@@ -390,8 +435,17 @@ private:
     long sleepTransitions_ = 0;
     std::vector<int> fellAsleep_; // in the last step
 
-    void rebuild();
-    // Renumbers the grains along the space-filling curve (EngineSettings::sortInterval).
+    // What a rebuild does with the grain order when the spatial sort is on: a step's rebuild
+    // sorts when sortInterval of them have passed since the last sort (or there was none); the
+    // others (refreshNeighbours, restoreState) keep the order and are not counted.
+    enum class SortRule
+    {
+        whenDue,
+        keep
+    };
+    void rebuild(SortRule sort = SortRule::whenDue);
+    // Renumbers the grains along the space-filling curve (EngineSettings::sortInterval) and calls
+    // the renumber hooks.
     void sortGrains();
     // advanceHistory = false evaluates the forces of the current state without adding the step's
     // increments to the springs and bonds (the first evaluation, after a change of the grains).
@@ -401,7 +455,10 @@ private:
     void pairForces(const Law& law, double historyDt);
     // The same without sleeping grains or the ledger, vectorised over the pairs (ForceLoops.H).
     template <class Law> void pairForcesFlat(const Law& law, double historyDt);
+    // Makes nearPairs_ again when a grain has moved half their margin since they were made.
+    void updateNearPairs();
     template <class Law> void wallForces(const Law& law, double historyDt);
+    template <class Law> void wallForcesFlat(const Law& law, double historyDt);
     template <class Law> void bondForces(const Law& law, double historyDt);
     // The force and torque of grain i's contact with a wall at the given velocity and spin.
     template <class Law>

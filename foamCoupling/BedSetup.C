@@ -32,6 +32,7 @@ template <int D> dem::EngineSettings<D> engineSettings(const CaseSettings& s)
     e.stiffnessScale = s.numerics.stiffnessScale;
     e.skin = s.skinLength();
     e.sleeping = s.numerics.sleeping;
+    e.sortInterval = s.numerics.sortInterval;
     return e;
 }
 

@@ -29,7 +29,8 @@
 //                                      bedDepth, kernelWidth, kernelHeight [d] only with porous
 //                                                        DEM steps, s, -, [d] above the zero plane
 //   numerics { stiffnessScale; timeStepFactor; skin; sleeping;                 -, -, [d], on/off
-//              sleepingCoeffs { speed; forceTolerance; checkInterval; quietChecks; } }
+//              sleepingCoeffs { speed; forceTolerance; checkInterval; quietChecks; }
+//              sortInterval (optional, 0: off); }                  [list rebuilds]
 //              (sleepingCoeffs required when sleeping is on)     [m/s], [m g], [steps], -
 //   bombardment { massFlux; height; speed; angle; heightRange; startTime; splashTime;
 //                 splashRadius; sampleInterval; seed; }   optional: the sand supply (SandSupply.H)
@@ -121,6 +122,7 @@ struct NumericsSettings
     double skin = 0.1;           // [d] Verlet skin, in smallest grain diameters
     int slabsAlongZ = 1;         // parallel runs, 3D: the ranks' grid has this many rows along z
     bool balanceSlabs = false;   // parallel runs: slab borders along x at equal grain counts
+    int sortInterval = 0;        // [list rebuilds] the grains' spatial sort (0: off; serial only)
     dem::SleepSettings sleeping; // numerics/sleeping and numerics/sleepingCoeffs (off by default)
 };
 

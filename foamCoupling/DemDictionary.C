@@ -42,8 +42,8 @@ const Keys windKeys{"uStar",      "kappa",   "roughness",        "zeroPlaneDepth
                     "turbulence", "profile", "exposureInterval", "liftModel"};
 const Keys couplingKeys{"mode",       "interval", "spinUpTime", "initialFlow", "channelHeight",
                         "maxCourant", "bed",      "bedDepth",   "kernelWidth", "kernelHeight"};
-const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin",        "sleeping",
-                        "sleepingCoeffs", "slabsAlongZ",    "balanceSlabs"};
+const Keys numericsKeys{"stiffnessScale", "timeStepFactor", "skin",         "sleeping",
+                        "sleepingCoeffs", "slabsAlongZ",    "balanceSlabs", "sortInterval"};
 const Keys sleepingKeys{"speed", "forceTolerance", "checkInterval", "quietChecks"};
 const Keys bombardmentKeys{"massFlux",       "height",    "speed",      "angle",
                            "heightRange",    "startTime", "splashTime", "splashRadius",
@@ -758,6 +758,10 @@ NumericsSettings readNumericsSettings(const Foam::dictionary& numerics)
     n.slabsAlongZ =
         numerics.found("slabsAlongZ") ? static_cast<int>(s.integer("slabsAlongZ", 1, 1 << 20)) : 1;
     n.balanceSlabs = numerics.found("balanceSlabs") && s.flag("balanceSlabs");
+    // Optional: the spatial sort of the grains every N list rebuilds (docs/numerics.md).
+    n.sortInterval = numerics.found("sortInterval")
+                         ? static_cast<int>(s.integer("sortInterval", 0, 1000000000))
+                         : 0;
     n.sleeping.enabled = s.flag("sleeping");
     // The coefficients are needed when sleeping is on, and checked whenever they are given.
     if (n.sleeping.enabled || numerics.findDict("sleepingCoeffs", Foam::keyType::LITERAL))
@@ -776,6 +780,14 @@ NumericsSettings readNumericsSettings(const Foam::dictionary& numerics)
             dem::requirePositive(s.qualified("stiffnessScale"), n.stiffnessScale);
             requireFraction(s.qualified("timeStepFactor"), n.timeStepFactor);
             dem::requirePositive(s.qualified("skin"), n.skin);
+            if (n.sortInterval > 0 && n.sleeping.enabled)
+            {
+                throw dem::InputError(s.qualified("sortInterval"),
+                                      "must be 0 (or absent) with numerics/sleeping on, got " +
+                                          std::to_string(n.sortInterval) +
+                                          ": the sort renumbers the grains, which the sleeping "
+                                          "grains' kept loads do not follow");
+            }
         });
     return n;
 }

@@ -4,6 +4,7 @@
 #include "fvcGrad.H"
 #include "interpolationCellPoint.H"
 
+#include <algorithm>
 #include <cmath>
 
 namespace entrain
@@ -241,6 +242,32 @@ template <int D> Foam::label GrainFlowExchange<D>::locate(std::size_t grain, con
         cell = search_.findNearestCell(x, -1, true);
     }
     return cell;
+}
+
+template <int D> void GrainFlowExchange<D>::renumber(const std::vector<std::size_t>& order)
+{
+    // (a grain that had no cell yet is located afresh)
+    std::vector<Foam::label> cells(order.size(), -1);
+    for (std::size_t k = 0; k < order.size(); ++k)
+    {
+        if (order[k] < cell_.size())
+        {
+            cells[k] = cell_[order[k]];
+        }
+    }
+    cell_.swap(cells);
+    const std::size_t built = stencilPosition_.size();
+    const bool covered =
+        stencil_.size() == built &&
+        std::all_of(order.begin(), order.end(), [built](std::size_t old) { return old < built; });
+    if (!covered)
+    {
+        stencilPosition_.clear(); // (built again at the next use)
+        return;
+    }
+    dem::reorder(stencil_, order);
+    dem::reorder(stencilPosition_, order);
+    dem::reorder(stencilRadius_, order);
 }
 
 template <int D> void GrainFlowExchange<D>::locateAll(const dem::Particles<D>& p, std::size_t owned)

@@ -151,6 +151,11 @@ public:
     // The cell of each owned grain after interpolate or deposit (this rank's cells).
     const std::vector<Foam::label>& cells() const { return cell_; }
 
+    // The engine renumbered the grains (dem::Simulation::addRenumberHook: new index k holds old
+    // index order[k]): the cached cells and the porous bed's stencils follow their grains, so
+    // that a grain is looked for in its own cell first and an unmoved bed keeps its stencils.
+    void renumber(const std::vector<std::size_t>& order);
+
 private:
     WindFlow& flow_;
     dem::Box<D> box_;

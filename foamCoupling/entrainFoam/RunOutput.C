@@ -200,6 +200,13 @@ double Output<D>::restore(dem::Simulation<D>& sim, dem::WindDrag<D>& drag,
             throw dem::BedFileError(restartFolder_ + "/run.dat", "is truncated (flight)");
         }
     }
+    // The spatial sort's count of rebuilds (a restart written before the sort was a case key has
+    // none: the continued run sorts at its first rebuild).
+    long sinceSort = -1;
+    if (hasFlight && in >> tag >> sinceSort && tag == "sort")
+    {
+        sim.restoreRebuildsSinceSort(sinceSort);
+    }
     count_ = series;
     lastTime_ = sim.time();
     drag.restoreExposure(sim.particles(), fraction, lastUpdate);
@@ -275,6 +282,8 @@ void Output<D>::writeRestart(const dem::Simulation<D>& whole, const dem::WindDra
     {
         os << int(flight[i]) << ((i + 1) % 40 == 0 || i + 1 == flight.size() ? '\n' : ' ');
     }
+    // (numerics/sortInterval: the continued run sorts at the rebuilds this one does)
+    os << "sort " << whole.rebuildsSinceSort() << '\n';
     replaceFile(restartFolder_ + "/run.dat", os.str());
 }
 

@@ -38,7 +38,8 @@ RunFigures runFigures(const dem::Simulation<D>& sim, const dem::BedSummary& bed,
 // Written every writeInterval of simulated time (and at the start and the end): the grains and
 // bonds for ParaView (VTK/particles_<k>.vtp, VTK/bonds_<k>.vtp and their .pvd series) and the
 // state to restart from (restart/state.dat in the bed file format, restart/events.csv, and
-// restart/run.dat with the surface, the exposure map's state and the VTK series so far).
+// restart/run.dat with the surface, the exposure map's state, the VTK series so far and the
+// spatial sort's count of rebuilds).
 template <int D> class Output
 {
 public:

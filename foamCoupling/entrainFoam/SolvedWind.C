@@ -386,6 +386,9 @@ void SolvedWind<D>::attach(dem::Simulation<D>& sim, const dem::BedSummary& bed,
     exchange_->computeShear(!std::holds_alternative<dem::NoLift>(s_.wind.lift));
     // (the gusts of the solved flow need its k and epsilon there)
     exchange_->computeTurbulence(std::holds_alternative<dem::KEpsilonGusts>(s_.wind.turbulence));
+    // (its cells per grain follow numerics/sortInterval's sort and the supply's removals)
+    sim.addRenumberHook([this](const std::vector<std::size_t>& order)
+                        { exchange_->renumber(order); });
     writeFoamFile();
     drag.useFluidVelocity(true);
     drag.useExposureRule(!porous());

@@ -363,6 +363,12 @@ void finish(Run<D>& r, Clock::time_point start, double cpuStart, long firstDemSt
              << format(scales.length[2], 3).c_str() << " m, time " << format(scales.time, 3).c_str()
              << " s, carried at " << format(scales.advection, 3).c_str() << " m/s" << endl;
     }
+    if (r.sim.sortInterval() > 0)
+    {
+        Info << "Grain order: sorted along the space-filling curve " << r.sim.renumberings()
+             << " times (every " << r.sim.sortInterval() << " list rebuilds, numerics/sortInterval)"
+             << endl;
+    }
     if (r.sim.sleeping().enabled)
     {
         Info << "Sleeping grains: " << r.sim.sleepingGrains() << " of " << r.sim.ownedGrains()

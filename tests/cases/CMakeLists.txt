@@ -13,6 +13,9 @@ set_tests_properties(case.sandBed.restart PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME case.sandBed.restartDragPartition
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testRestart ${CMAKE_SOURCE_DIR} dragPartition)
 set_tests_properties(case.sandBed.restartDragPartition PROPERTIES LABELS case TIMEOUT 600)
+add_test(NAME case.sandBed.restartSorted
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testRestart ${CMAKE_SOURCE_DIR} sorted)
+set_tests_properties(case.sandBed.restartSorted PROPERTIES LABELS case TIMEOUT 600)
 add_test(NAME case.gusts.restart
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/testRestart ${CMAKE_SOURCE_DIR} gusts)
 set_tests_properties(case.gusts.restart PROPERTIES LABELS case TIMEOUT 600)

@@ -29,12 +29,13 @@ enum class Path
     generalPairsAndIntegrator
 };
 
-// Grains on a jittered lattice with random velocities and spins, diameters +-5 %.
-template <int D> std::unique_ptr<Simulation<D>> fallingBed(Path path)
+// Grains on a jittered lattice with random velocities and spins, diameters +-5 %. Squeezed: no
+// gravity, and the top wall presses on the lattice's top row.
+template <int D> std::unique_ptr<Simulation<D>> fallingBed(Path path, bool squeezed = false)
 {
     EngineSettings<D> s;
     s.stiffnessScale = 1e-3;
-    s.gravity *= 100.0; // the grains pile up within the run
+    s.gravity *= squeezed ? 0.0 : 100.0; // the grains pile up within the run
     if (path == Path::generalPairsAndIntegrator)
     {
         s.sleeping.enabled = true;
@@ -43,7 +44,8 @@ template <int D> std::unique_ptr<Simulation<D>> fallingBed(Path path)
     ContactParameters c;
     const int nx = D == 3 ? 10 : 20, ny = D == 3 ? 6 : 30, nz = D == 3 ? 10 : 1;
     const double pitch = 1.05 * diameter;
-    auto run = std::make_unique<Simulation<D>>(box<D>(nx * pitch, 60 * diameter, nz * pitch), c, s);
+    const double height = squeezed ? ny * pitch : 60 * diameter;
+    auto run = std::make_unique<Simulation<D>>(box<D>(nx * pitch, height, nz * pitch), c, s);
     Simulation<D>& sim = *run;
     std::mt19937_64 random(7);
     std::uniform_real_distribution<double> unit(-1.0, 1.0);
@@ -99,6 +101,7 @@ TYPED_TEST(FlatKernel, GivesTheBitsOfTheGeneralLoops)
                                               fallingBed<D>(Path::generalPairsAndIntegrator)};
     const auto start = runs[0]->particles().position;
     std::size_t mostContacts = 0;
+    double fewestNear = 1.0; // the smallest share of the list the flat kernel checked
     for (int step = 0; step < 25000; ++step)
     {
         for (auto& sim : runs)
@@ -106,7 +109,13 @@ TYPED_TEST(FlatKernel, GivesTheBitsOfTheGeneralLoops)
             sim->step();
         }
         mostContacts = std::max(mostContacts, runs[0]->contacts());
+        fewestNear = std::min(fewestNear,
+                              double(runs[0]->nearPairs()) / double(runs[0]->neighbours().pairs()));
     }
+    // The kernel left out the pairs that could not touch, and found its near pairs again as the
+    // grains moved, more often than the list was built.
+    EXPECT_LT(fewestNear, 0.5);
+    EXPECT_GT(runs[0]->nearPairBuilds(), 2 * runs[0]->neighbours().builds());
     // Enough contacts for several of the kernel's blocks of 256 pairs, so that a grain's row
     // spans two blocks somewhere.
     EXPECT_GT(mostContacts, 512u) << "after " << runs[0]->time() << " s";
@@ -129,4 +138,46 @@ TYPED_TEST(FlatKernel, GivesTheBitsOfTheGeneralLoops)
         moved = std::max(moved, (p.position[i] - start[i]).norm());
     }
     EXPECT_GT(moved, 2 * diameter);
+}
+
+// The flat wall loop (wallForcesFlat) against the general one, with both walls pressing: the
+// lattice's top row starts in the top wall.
+TYPED_TEST(FlatKernel, WallsGiveTheBitsOfTheGeneralLoop)
+{
+    constexpr int D = TypeParam::value;
+    std::unique_ptr<Simulation<D>> runs[2] = {fallingBed<D>(Path::vectorised, true),
+                                              fallingBed<D>(Path::generalPairs, true)};
+    std::size_t mostOnTop = 0, mostOnBottom = 0;
+    for (int step = 0; step < 5000; ++step)
+    {
+        for (auto& sim : runs)
+        {
+            sim->step();
+        }
+        std::size_t onWall[2] = {0, 0};
+        for (int wall = 0; wall < 2; ++wall)
+        {
+            for (const auto& spring : runs[0]->wallShear(wall))
+            {
+                onWall[wall] += spring.squaredNorm() > 0.0;
+            }
+        }
+        mostOnBottom = std::max(mostOnBottom, onWall[0]);
+        mostOnTop = std::max(mostOnTop, onWall[1]);
+    }
+    EXPECT_GT(mostOnBottom, 2u);
+    EXPECT_GT(mostOnTop, 10u);
+    const auto& p = runs[0]->particles();
+    const auto& q = runs[1]->particles();
+    EXPECT_TRUE(sameBits(p.position, q.position));
+    EXPECT_TRUE(sameBits(p.velocity, q.velocity));
+    EXPECT_TRUE(sameBits(p.angularVelocity, q.angularVelocity));
+    // The forces by value: without gravity, a grain with listed pairs but no contact keeps the
+    // -0.0 of m g in the flat loop and gets +0.0 from the general loop's sum of its row.
+    EXPECT_TRUE(p.force == q.force);
+    EXPECT_TRUE(p.torque == q.torque);
+    for (int wall = 0; wall < 2; ++wall)
+    {
+        EXPECT_TRUE(sameBits(runs[0]->wallShear(wall), runs[1]->wallShear(wall)));
+    }
 }

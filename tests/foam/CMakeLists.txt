@@ -50,7 +50,7 @@ set_tests_properties(foam.errors.makeBed PROPERTIES
 set(_errorsDictionary
     missingKey misspeltKey misspeltModel bogusModels flatLayout wrongType negativeStiffness zeroStiffness
     negativeDensity zeroDiameter dampingRatioOne negativeFriction timeStepAboveLimit
-    sleepingNegativeSpeed sleepingNotASwitch grainShareZero grainShareAboveOne grainShareMisspelt
+    sleepingNegativeSpeed sleepingNotASwitch sortIntervalNegative sortIntervalSleeping grainShareZero grainShareAboveOne grainShareMisspelt
     profileCoupled gustsWrongMode gustsSleeping gustsNegativeVariance gustsZeroLifetime
     settleTimeStepAboveLimit crustTooThick fixedBottomTooDeep crackTooNarrow plateTooLong
     bondStiffnessUnknown youngsModulusWithContact bombardmentNegativeFlux bombardmentMisspelt notANumber infinity emptyBed corruptedBed otherDiameter
@@ -146,3 +146,18 @@ target_include_directories(foamCouplingTests PRIVATE ${PROJECT_SOURCE_DIR}/foamC
 target_link_libraries(foamCouplingTests PRIVATE dem GTest::gtest_main)
 target_compile_options(foamCouplingTests PRIVATE ${ENTRAIN_CXX_WARNINGS})
 gtest_discover_tests(foamCouplingTests PROPERTIES LABELS foam)
+
+# Reading demProperties into the engine's settings (tests/foam/TestCaseDictionary.C), against
+# Debian's OpenFOAM: the program needs WM_PROJECT_DIR from its start, so its tests are found in
+# the source (gtest_add_tests) rather than by running it at build time.
+add_executable(caseDictionaryTests TestCaseDictionary.C)
+target_link_libraries(caseDictionaryTests PRIVATE foamCoupling GTest::gtest_main)
+target_compile_options(caseDictionaryTests PRIVATE ${ENTRAIN_CXX_WARNINGS})
+target_compile_definitions(caseDictionaryTests PRIVATE
+  ENTRAIN_REFERENCE_CASE="${PROJECT_SOURCE_DIR}/cases/sandBed")
+gtest_add_tests(TARGET caseDictionaryTests SOURCES TestCaseDictionary.C
+                TEST_LIST _caseDictionaryTests)
+set_tests_properties(${_caseDictionaryTests} PROPERTIES
+  LABELS foam
+  ENVIRONMENT "WM_PROJECT_DIR=${OPENFOAM_PROJECT_DIR}"
+  TIMEOUT 60)

@@ -538,6 +538,38 @@ TEST(DecompositionInput, RefusesSlabsNarrowerThanTheCutoff)
     EXPECT_THROW({ Decomposition<2> parts(sim, MPI_COMM_WORLD); }, InputError);
 }
 
+// The spatial sort (numerics/sortInterval) renumbers the grains, which the ranks number
+// themselves: refused with an InputError naming the key, before the system is cut up; one rank
+// is the serial engine and keeps it.
+TEST(DecompositionInput, RefusesTheSpatialSortBeforeCuttingTheSystem)
+{
+    EngineSettings<2> s;
+    s.sortInterval = 10;
+    Simulation<2> sim(box<2>(20 * d * worldSize(), 10 * d, 0.0), ContactParameters{}, s);
+    for (int i = 0; i < 10 * worldSize(); ++i)
+    {
+        sim.addGrain(vec<2>((0.5 + 2 * i) * d, d), 0.5 * d, density);
+    }
+    const std::size_t grains = sim.particles().size();
+    if (worldSize() < 2)
+    {
+        Decomposition<2> self(sim, MPI_COMM_WORLD);
+        EXPECT_EQ(sim.particles().size(), grains);
+        return;
+    }
+    try
+    {
+        Decomposition<2> parts(sim, MPI_COMM_WORLD);
+        ADD_FAILURE() << "a decomposition with sortInterval 10 was accepted";
+    }
+    catch (const InputError& e)
+    {
+        EXPECT_EQ(e.key(), "numerics/sortInterval");
+        EXPECT_NE(std::string(e.what()).find("must be 0"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(sim.particles().size(), grains); // every grain still there, on every rank
+}
+
 // GoogleTest under MPI: every rank runs every test; only rank 0 prints; the run fails if any
 // rank failed.
 int main(int argc, char** argv)

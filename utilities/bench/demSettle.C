@@ -154,13 +154,7 @@ template <int D> int run(const Options& o, std::istringstream& in, const double 
     }
     dem::EngineSettings<D> settings;
     settings.skin = o.skin;
-    settings.sortInterval = o.sortInterval;
-    if (o.sortInterval > 0 && o.uStar > 0.0)
-    {
-        std::cerr << "demSettle: --sort-interval renumbers the grains, which the wind's exposure "
-                     "map (kept by grain index between updates) does not follow\n";
-        return 1;
-    }
+    settings.sortInterval = o.sortInterval; // (the wind's exposures are the grains' own fields)
     dem::Simulation<D> sim(box, c, settings);
     long n = 0;
     in >> n;
@@ -238,7 +232,9 @@ template <int D> int run(const Options& o, std::istringstream& in, const double 
     }
     std::cout << "grains=" << n << " steps=" << o.steps << " warmup=" << o.warmup << " dt=" << o.dt
               << " listBuilds=" << sim.neighbours().builds() << " contacts=" << sim.contacts()
-              << " renumberings=" << sim.renumberings() << "\n";
+              << " renumberings=" << sim.renumberings()
+              << " nearPairBuilds=" << sim.nearPairBuilds() << " nearPairs=" << sim.nearPairs()
+              << " listedPairs=" << sim.neighbours().pairs() << "\n";
     std::cout << "meanHeight=" << meanHeight << " kineticEnergy=" << sim.energy().kinetic()
               << " maxSpeed=" << sim.maxSpeed() << " highestBottom=" << highestBottom << "\n";
     if (o.uStar > 0.0)
