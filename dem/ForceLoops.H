@@ -13,6 +13,55 @@
 namespace dem
 {
 
+// The columns of a block of contacts in the flat kernels (pairForcesFlat, wallForcesFlat):
+// component a of column c of contact b at (c + a) * Stride + b.
+namespace columns
+{
+template <int Stride, int D> PlainVec<D> load(const double* col, int c, int b)
+{
+    PlainVec<D> u;
+    for (int a = 0; a < D; ++a)
+    {
+        u.c[a] = col[(c + a) * Stride + b];
+    }
+    return u;
+}
+template <int Stride, int D> typename PlainSpace<D>::Spin loadSpin(const double* col, int c, int b)
+{
+    if constexpr (D == 3)
+    {
+        return load<Stride, 3>(col, c, b);
+    }
+    else
+    {
+        return col[c * Stride + b];
+    }
+}
+// The law's results of one contact: its spring, its force and n x ft.
+template <int Stride, int D>
+void storeResult(double* col, int cSpring, int cForce, int cMoment, int b,
+                 const PlainVec<D>& spring, const PlainVec<D>& force,
+                 const typename PlainSpace<D>::Spin& moment)
+{
+    for (int a = 0; a < D; ++a)
+    {
+        col[(cSpring + a) * Stride + b] = spring.c[a];
+        col[(cForce + a) * Stride + b] = force.c[a];
+    }
+    if constexpr (D == 3)
+    {
+        for (int a = 0; a < 3; ++a)
+        {
+            col[(cMoment + a) * Stride + b] = moment.c[a];
+        }
+    }
+    else
+    {
+        col[cMoment * Stride + b] = moment;
+    }
+}
+} // namespace columns
+
 template <int D>
 template <class Law, bool Sleeping, bool Ledger>
 void Simulation<D>::pairForces(const Law& law, double historyDt)
@@ -249,15 +298,7 @@ void Simulation<D>::pairForcesFlat(const Law& law, double historyDt)
         const int contacts = all ? gather(std::true_type{}) : gather(std::false_type{});
 
         // law
-        const auto load = [col](int c, int b)
-        {
-            PV u;
-            for (int a = 0; a < D; ++a)
-            {
-                u.c[a] = col[(c + a) * stride + b];
-            }
-            return u;
-        };
+        const auto load = [col](int c, int b) { return columns::load<stride, D>(col, c, b); };
 #pragma GCC ivdep
         for (int b = 0; b < contacts; ++b)
         {
@@ -266,15 +307,7 @@ void Simulation<D>::pairForcesFlat(const Law& law, double historyDt)
             const double inverseDistance = 1.0 / std::sqrt(d2);
             const PV nrm = d * inverseDistance; // from j to i
             const double overlap = col[cReach * stride + b] - d2 * inverseDistance;
-            typename PS::Spin arm;
-            if constexpr (D == 3)
-            {
-                arm = load(cW, b);
-            }
-            else
-            {
-                arm = col[cW * stride + b];
-            }
+            const auto arm = columns::loadSpin<stride, D>(col, cW, b);
             const PV vRel = load(cV, b) - PS::spinCross(arm, nrm);
             const double vn = vRel.dot(nrm);
             const PV vt = vRel - vn * nrm;
@@ -284,22 +317,7 @@ void Simulation<D>::pairForcesFlat(const Law& law, double historyDt)
                 lanes.force(overlap, col[cMass * stride + b], -vn, nrm, vt, spring, dt, ft);
             const PV fc = fn * nrm + ft;
             const auto nxf = PS::cross(nrm, ft);
-            for (int a = 0; a < D; ++a)
-            {
-                col[(cSpring + a) * stride + b] = spring.c[a];
-                col[(cForce + a) * stride + b] = fc.c[a];
-            }
-            if constexpr (D == 3)
-            {
-                for (int a = 0; a < S; ++a)
-                {
-                    col[(cMoment + a) * stride + b] = nxf.c[a];
-                }
-            }
-            else
-            {
-                col[cMoment * stride + b] = nxf;
-            }
+            columns::storeResult<stride, D>(col, cSpring, cForce, cMoment, b, spring, fc, nxf);
         }
 
         // scatter (component by component on plain doubles: the row's sums stay in registers)
@@ -507,28 +525,12 @@ void Simulation<D>::wallForcesFlat(const Law& law, double historyDt)
             }
 
             // law
-            const auto load = [col](int c, int b)
-            {
-                PV u;
-                for (int a = 0; a < D; ++a)
-                {
-                    u.c[a] = col[(c + a) * stride + b];
-                }
-                return u;
-            };
+            const auto load = [col](int c, int b) { return columns::load<stride, D>(col, c, b); };
 #pragma GCC ivdep
             for (int b = 0; b < contacts; ++b)
             {
                 const double sqrtMass = std::sqrt(col[cMass * stride + b]); // the wall is fixed
-                typename PS::Spin arm;
-                if constexpr (D == 3)
-                {
-                    arm = load(cW, b);
-                }
-                else
-                {
-                    arm = col[cW * stride + b];
-                }
+                const auto arm = columns::loadSpin<stride, D>(col, cW, b);
                 const PV vRel = load(cV, b) - PS::spinCross(arm, nrm);
                 const double vn = vRel.dot(nrm);
                 const PV vt = vRel - vn * nrm;
@@ -538,22 +540,7 @@ void Simulation<D>::wallForcesFlat(const Law& law, double historyDt)
                     lanes.force(col[cOverlap * stride + b], sqrtMass, -vn, nrm, vt, spring, dt, ft);
                 const PV fc = fn * nrm + ft;
                 const auto nxf = PS::cross(nrm, ft);
-                for (int a = 0; a < D; ++a)
-                {
-                    col[(cSpring + a) * stride + b] = spring.c[a];
-                    col[(cForce + a) * stride + b] = fc.c[a];
-                }
-                if constexpr (D == 3)
-                {
-                    for (int a = 0; a < S; ++a)
-                    {
-                        col[(cMoment + a) * stride + b] = nxf.c[a];
-                    }
-                }
-                else
-                {
-                    col[cMoment * stride + b] = nxf;
-                }
+                columns::storeResult<stride, D>(col, cSpring, cForce, cMoment, b, spring, fc, nxf);
             }
 
             // scatter
